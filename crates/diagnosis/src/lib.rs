@@ -13,6 +13,7 @@ pub mod analysis;
 pub mod calibration;
 pub mod confusion;
 pub mod decision;
+pub mod detectability;
 pub mod error;
 pub mod frequencies;
 pub mod kinematics;

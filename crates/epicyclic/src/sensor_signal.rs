@@ -214,15 +214,21 @@ pub fn resample_cubic(
         .collect()
 }
 
-/// Adds white Gaussian noise at `snr_db` below the mean square of `signal`
-/// (see the module documentation), drawn from `seed`.
+/// Deviation of the sensor noise `snr_db` below the mean square of
+/// `signal` (see the module documentation).
+pub fn sensor_noise_sigma(signal: &[f64], snr_db: f64) -> f64 {
+    let mean_square = signal.iter().map(|v| v * v).sum::<f64>() / signal.len().max(1) as f64;
+    mean_square.sqrt() * 10f64.powf(-snr_db / 20.0)
+}
+
+/// Adds white Gaussian noise of deviation [`sensor_noise_sigma`] to
+/// `signal`, drawn from `seed`.
 pub fn add_sensor_noise(
     signal: &[f64],
     snr_db: f64,
     seed: u64,
 ) -> Result<Vec<f64>, SensorSignalError> {
-    let mean_square = signal.iter().map(|v| v * v).sum::<f64>() / signal.len().max(1) as f64;
-    let sigma = mean_square.sqrt() * 10f64.powf(-snr_db / 20.0);
+    let sigma = sensor_noise_sigma(signal, snr_db);
     let mut noisy = signal.to_vec();
     add_white_noise([noisy.as_mut_slice()], sigma, seed)
         .ok_or_else(|| invalid("snr_db", snr_db, "a level giving a finite noise deviation"))?;

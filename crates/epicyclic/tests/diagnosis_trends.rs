@@ -5,7 +5,10 @@
 //! shared so the healthy ring is built once; a coarse ring (refinement 1,
 //! 20 modes) and a short record keep the test cheap.
 
-use epicyclic::config::{Config, ConfigSource, load};
+mod common;
+
+use common::coarse_wind_testbench;
+use epicyclic::config::Config;
 use epicyclic::pipeline::Pipeline;
 use epicyclic::sensor_signal::{SensorSettings, simulate_clean_strain};
 use epicyclic::stages::calibrate::{calibration_settings, planetary_train, signal_duration_s};
@@ -13,15 +16,6 @@ use epicyclic_diagnosis::calibration::CalibrationCase;
 use epicyclic_diagnosis::{AnalysedSignal, Condition, FaultFrequencyMap, analyse};
 
 const SPEED_RPM: f64 = 900.0;
-
-fn coarse_preset() -> Config {
-    let mut config = load(&ConfigSource::Preset("wind-testbench".to_string())).unwrap();
-    config.ring.mesh_refinement = 1;
-    config.ring.modes = 20;
-    config.run.modes = 20;
-    config.dynamics.steps_per_mesh_period = 240;
-    config
-}
 
 struct Bench {
     config: Config,
@@ -32,7 +26,7 @@ struct Bench {
 
 impl Bench {
     fn new() -> Self {
-        let config = coarse_preset();
+        let config = coarse_wind_testbench();
         let settings = calibration_settings();
         let train = planetary_train(&config).unwrap();
         let duration_s = signal_duration_s(&train, SPEED_RPM, &settings, 1.1).unwrap();

@@ -9,12 +9,21 @@
 //! Run `i` has the class `i mod 3` (healthy, sun crack, ring crack), so the
 //! classes are balanced; everything else is drawn from ChaCha8 seeded with
 //! the study's seed.
+//!
+//! Each crack run is also simulated healthy at its speed, and the
+//! matched-filter deflection of the crack at the run's noise level bounds
+//! what any detector could find in it
+//! ([`epicyclic_diagnosis::detectability`]): the report states the upper
+//! bound on the expected fraction of right verdicts next to the one reached.
 
 use super::{CalibrateError, sensor_fingerprint, signal_duration_s};
 use crate::config::Config;
 use crate::pipeline::{Pipeline, RingCache};
-use crate::sensor_signal::{SensorSettings, add_sensor_noise, simulate_clean_strain};
+use crate::sensor_signal::{
+    SensorSettings, add_sensor_noise, sensor_noise_sigma, simulate_clean_strain,
+};
 use epicyclic_diagnosis::calibration::{Calibration, CalibrationCase};
+use epicyclic_diagnosis::detectability::{balanced_accuracy_bound, matched_filter_deflection};
 use epicyclic_diagnosis::{Condition, ConfusionMatrix};
 use rand::{Rng, SeedableRng};
 use rayon::prelude::*;
@@ -75,6 +84,11 @@ pub struct EvaluatedRun {
     pub ring_ratio: f64,
     /// Lempel–Ziv over the healthy baseline.
     pub lempel_ziv_ratio: f64,
+    /// Matched-filter deflection `‖crack − healthy‖/σ` of a crack run's
+    /// noise-free signal against its healthy twin at the run's noise
+    /// deviation σ (none for a healthy run).
+    #[serde(default)]
+    pub matched_filter_deflection: Option<f64>,
 }
 
 /// The result of a study.
@@ -94,6 +108,12 @@ pub struct EvaluationReport {
     pub deep_confusion: ConfusionMatrix,
     /// Fraction of right verdicts.
     pub accuracy: f64,
+    /// Upper bound on the expected fraction of right verdicts of any
+    /// detector at this noise and record length, from the crack runs'
+    /// matched-filter deflections
+    /// ([`epicyclic_diagnosis::detectability::balanced_accuracy_bound`]).
+    #[serde(default)]
+    pub accuracy_bound: f64,
     /// Sun cracks called ring cracks and the reverse, deeper half.
     pub deep_sun_ring_confusions: usize,
 }
@@ -102,9 +122,10 @@ impl EvaluationReport {
     /// The report as Markdown: both matrices and the accuracy.
     pub fn to_markdown(&self) -> String {
         format!(
-            "All {} runs ({:.1} % right):\n\n{}\nHealthy runs and cracks in the deeper half of the calibrated range ({} sun/ring confusions):\n\n{}",
+            "All {} runs ({:.1} % right; no detector could expect more than {:.1} % at this noise and record length, by the matched-filter bound):\n\n{}\nHealthy runs and cracks in the deeper half of the calibrated range ({} sun/ring confusions):\n\n{}",
             self.confusion.total(),
             100.0 * self.accuracy,
+            100.0 * self.accuracy_bound,
             self.confusion.to_markdown(),
             self.deep_sun_ring_confusions,
             self.deep_confusion.to_markdown()
@@ -221,6 +242,18 @@ pub fn evaluate(
             let mut pipeline = Pipeline::with_ring_cache(rings.clone());
             let clean = simulate_clean_strain(&mut pipeline, config, case, &sensor)?;
             let signal = add_sensor_noise(&clean, request.snr_db, case.seed)?;
+            let matched_filter_deflection = if case.class == Condition::Healthy {
+                None
+            } else {
+                let twin = CalibrationCase {
+                    class: Condition::Healthy,
+                    depth_m: 0.0,
+                    ..*case
+                };
+                let healthy = simulate_clean_strain(&mut pipeline, config, &twin, &sensor)?;
+                let sigma = sensor_noise_sigma(&clean, request.snr_db);
+                Some(matched_filter_deflection(&clean, &healthy, sigma)?)
+            };
             let result = calibration.diagnose(&signal, &fingerprint, case.speed_rpm)?;
             progress(done.fetch_add(1, Ordering::Relaxed) + 1, total);
             let evidence = &result.diagnosis.evidence;
@@ -237,6 +270,7 @@ pub fn evaluate(
                 sun_line_snr_db: evidence.sun_line_snr_db,
                 ring_ratio: evidence.ring_ratio,
                 lempel_ziv_ratio: evidence.lempel_ziv_ratio,
+                matched_filter_deflection,
             })
         })
         .collect::<Result<Vec<_>, CalibrateError>>()?;
@@ -248,11 +282,22 @@ pub fn evaluate(
             deep_confusion.add(run.case.class, run.verdict);
         }
     }
+    let deflections = |class| {
+        runs.iter()
+            .filter(|r| r.case.class == class)
+            .filter_map(|r| r.matched_filter_deflection)
+            .collect::<Vec<_>>()
+    };
+    let accuracy_bound = balanced_accuracy_bound(&[
+        deflections(Condition::SunCrack),
+        deflections(Condition::RingCrack),
+    ]);
     Ok(EvaluationReport {
         request: *request,
         sun_depth_range_mm: depth_range(calibration, Condition::SunCrack).map(|d| d * 1e3),
         ring_depth_range_mm: depth_range(calibration, Condition::RingCrack).map(|d| d * 1e3),
         accuracy: confusion.accuracy().unwrap_or(0.0),
+        accuracy_bound,
         deep_sun_ring_confusions: deep_confusion.sun_ring_confusions(),
         runs,
         confusion,
