@@ -72,6 +72,7 @@ fn benches(c: &mut Criterion) {
                 &settings,
                 &baseline,
                 &DecisionThresholds::default(),
+                None,
             )
             .unwrap()
         })

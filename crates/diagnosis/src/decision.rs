@@ -1,6 +1,8 @@
 //! The deciding half of the detection flow (seed paper, Fig. 23 and §6.3):
-//! sun-fault lines present → sun crack, graded by the Lempel–Ziv index
-//! against the healthy baseline; else an RMS (or peak-to-peak) drop against
+//! sun-fault lines present, or the model-based sun-crack test
+//! ([`crate::sun_template`]) positive → sun crack, graded by the Lempel–Ziv
+//! index against the healthy baseline (by the test's amplitude when it is
+//! positive); else an RMS (or peak-to-peak) drop against
 //! the baseline beyond the threshold → ring crack, graded by the RMS ratio;
 //! else healthy.
 
@@ -9,6 +11,7 @@ use crate::error::DiagnosisError;
 use crate::frequencies::FaultFrequencyMap;
 use crate::settings::{DecisionThresholds, DetectionSettings, RingIndex};
 use crate::stats::mean;
+use crate::sun_template::SunTemplateEvidence;
 use serde::{Deserialize, Serialize};
 
 /// The state of the gearbox a verdict names (and a calibration case's
@@ -162,6 +165,9 @@ pub struct Evidence {
     pub peak_to_peak_ratio: f64,
     /// Whether the RMS (or peak-to-peak) fell below its threshold.
     pub amplitude_drop: bool,
+    /// The model-based sun-crack test, when it was run.
+    #[serde(default)]
+    pub sun_template: Option<SunTemplateEvidence>,
     /// The decision in words.
     pub reason: String,
 }
@@ -178,17 +184,18 @@ pub struct Diagnosis {
 }
 
 /// Decides on an [`Analysis`] against a healthy `baseline` with
-/// `thresholds` (Fig. 23 of the seed paper made explicit; see the module
-/// documentation).
+/// `thresholds`, and the model-based sun-crack test when given (Fig. 23 of
+/// the seed paper made explicit; see the module documentation).
 pub fn decide(
     analysis: &Analysis,
     baseline: &HealthyBaseline,
     thresholds: &DecisionThresholds,
+    sun_template: Option<&SunTemplateEvidence>,
 ) -> Result<(Condition, Evidence), DiagnosisError> {
     baseline.validate()?;
     thresholds.validate()?;
     let snr = analysis.sun_lines.statistic_db;
-    let sun_present = thresholds.sun_detection && snr > thresholds.sun_line_snr_db;
+    let sun_lines = thresholds.sun_detection && snr > thresholds.sun_line_snr_db;
     let rms_ratio = analysis.rms / baseline.rms;
     let mean_ratio = if baseline.mean != 0.0 {
         analysis.mean / baseline.mean
@@ -206,22 +213,47 @@ pub fn decide(
         .ring_peak_to_peak_ratio
         .is_some_and(|t| peak_to_peak_ratio < t);
     let amplitude_drop = rms_drop || p2p_drop;
-    let no_sun = if thresholds.sun_detection {
+    let no_lines = if thresholds.sun_detection {
         format!(
             "no f_gs lines ({snr:.1} dB <= {:.1} dB)",
             thresholds.sun_line_snr_db
         )
     } else {
         format!(
-            "sun-crack verdict off: the calibration found no detectable sun-crack depth (lines {snr:.1} dB)"
+            "sun-line verdict off: the calibration found no sun-crack depth the lines separate ({snr:.1} dB)"
         )
     };
-    let (verdict, reason) = if sun_present {
+    let no_sun = match sun_template {
+        Some(t) => format!(
+            "{no_lines}; model-based sun test z = {:.2} <= {:.2}",
+            t.z, t.threshold_z
+        ),
+        None => no_lines.clone(),
+    };
+    let (verdict, reason) = if sun_lines {
         (
             Condition::SunCrack,
             format!(
                 "f_gs harmonics stand {snr:.1} dB above the local noise floor (threshold {:.1} dB)",
                 thresholds.sun_line_snr_db
+            ),
+        )
+    } else if let Some(t) = sun_template.filter(|t| t.present) {
+        (
+            Condition::SunCrack,
+            format!(
+                "model-based sun test: the simulated sun-crack change of crack class {} \
+                 (shifted {} planet passes) correlates at z = {:.2} > {:.2} ({} hypotheses, \
+                 false alarms <= {:.0e}); amplitude {:.2} ± {:.2} of the template crack; \
+                 {no_lines}",
+                t.crack_class,
+                t.pass_shift,
+                t.z,
+                t.threshold_z,
+                t.hypotheses,
+                thresholds.sun_template_false_alarm,
+                t.amplitude,
+                t.amplitude_std
             ),
         )
     } else if amplitude_drop {
@@ -248,19 +280,21 @@ pub fn decide(
             thresholds: *thresholds,
             baseline: *baseline,
             sun_line_snr_db: snr,
-            sun_fault_lines_present: sun_present,
+            sun_fault_lines_present: sun_lines,
             lempel_ziv_ratio: analysis.lempel_ziv / baseline.lempel_ziv,
             rms_ratio,
             mean_ratio,
             ring_ratio,
             peak_to_peak_ratio,
             amplitude_drop,
+            sun_template: sun_template.cloned(),
             reason,
         },
     ))
 }
 
-/// The whole flow: [`analyse`] then [`decide`].
+/// The whole flow: [`analyse`] then [`decide`] (with the model-based sun
+/// test's outcome `sun_template`, when it was run).
 pub fn diagnose(
     signal: &[f64],
     sampling_rate_hz: f64,
@@ -268,9 +302,10 @@ pub fn diagnose(
     settings: &DetectionSettings,
     baseline: &HealthyBaseline,
     thresholds: &DecisionThresholds,
+    sun_template: Option<&SunTemplateEvidence>,
 ) -> Result<Diagnosis, DiagnosisError> {
     let AnalysedSignal { analysis, figures } = analyse(signal, sampling_rate_hz, map, settings)?;
-    let (verdict, evidence) = decide(&analysis, baseline, thresholds)?;
+    let (verdict, evidence) = decide(&analysis, baseline, thresholds, sun_template)?;
     Ok(Diagnosis {
         verdict,
         evidence,

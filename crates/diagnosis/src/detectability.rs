@@ -35,6 +35,28 @@ pub fn normal_tail(x: f64) -> f64 {
     0.5 * libm::erfc(x / std::f64::consts::SQRT_2)
 }
 
+/// The `x` with `Q(x) = tail` for `0 < tail < 1` (bisection on
+/// [`normal_tail`] to 1e-12).
+pub fn normal_tail_inverse(tail: f64) -> Result<f64, DiagnosisError> {
+    if !(tail > 0.0 && tail < 1.0) {
+        return Err(DiagnosisError::out_of_range(
+            "tail",
+            tail,
+            "a probability strictly between 0 and 1",
+        ));
+    }
+    let (mut low, mut high) = (-40.0, 40.0);
+    while high - low > 1e-12 {
+        let middle = 0.5 * (low + high);
+        if normal_tail(middle) > tail {
+            low = middle;
+        } else {
+            high = middle;
+        }
+    }
+    Ok(0.5 * (low + high))
+}
+
 /// Matched-filter deflection `d = ‖fault − healthy‖/σ` of two noise-free
 /// signals sampled alike, for white Gaussian noise of deviation
 /// `noise_sigma`.
@@ -112,6 +134,7 @@ mod tests {
         ] {
             assert!((normal_tail(x) - q).abs() < 1e-12 * q.max(1e-3), "{x}");
             assert!((normal_tail(-x) - (1.0 - q)).abs() < 1e-12, "{x}");
+            assert!((normal_tail_inverse(q).unwrap() - x).abs() < 1e-9, "{x}");
         }
     }
 
@@ -125,6 +148,7 @@ mod tests {
         let expected = 1.0 - (normal_tail(1.0) + normal_tail(2.0)) / 3.0;
         assert!((one - expected).abs() < 1e-15);
         assert!(matched_filter_deflection(&[1.0], &[1.0, 2.0], 1.0).is_err());
+        assert!(normal_tail_inverse(0.0).is_err() && normal_tail_inverse(1.0).is_err());
         assert!(matched_filter_deflection(&[1.0], &[1.0], 0.0).is_err());
         assert!(matched_filter_deflection(&[f64::NAN], &[1.0], 1.0).is_err());
     }

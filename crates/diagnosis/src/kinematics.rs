@@ -111,6 +111,29 @@ impl PlanetaryTrain {
     pub fn speeds_fixed_ring(&self, sun_rpm: f64) -> Result<TrainSpeeds, DiagnosisError> {
         self.speeds(sun_rpm, 0.0)
     }
+
+    /// Planet passes in one sun-fault cycle at a ring sensor: the smallest
+    /// time in which the sun turns a whole number of times relative to the
+    /// ring and a whole number of planets pass the sensor, `b` of
+    /// `f_s/f_pp = (Z_s + Z_r)/(N·Z_s) = a/b` in lowest terms (Willis; the
+    /// seed paper's Eq. 9 cycle, 7 passes for wind-testbench). With equally
+    /// spaced planets meshing in phase, the change a cracked sun tooth makes
+    /// at the sensor repeats with it.
+    pub fn sun_fault_cycle_planet_passes(&self) -> u32 {
+        let passes = self.planets * self.sun_teeth;
+        passes / gcd(self.sun_teeth + self.ring_teeth, passes)
+    }
+
+    /// Sun teeth whose cracks give different waveforms at a ring sensor:
+    /// shifting a record by one planet pass moves the cracked tooth by
+    /// `Z_s·a/b` teeth (mod Z_s) with the planets relabelled, so the cracks
+    /// of one class are the same waveform `b` passes apart, and there are
+    /// `Z_s/b` classes (teeth 0 … Z_s/b − 1 stand for them). Exact when the
+    /// planets are equally spaced and mesh in phase (Z_s and Z_r multiples
+    /// of N).
+    pub fn sun_crack_classes(&self) -> u32 {
+        (self.sun_teeth / self.sun_fault_cycle_planet_passes()).max(1)
+    }
 }
 
 /// Base frequencies of a running train as seen by a sensor on the ring, Hz.
@@ -157,4 +180,8 @@ pub fn require_speed_rpm(field: &str, speed_rpm: Option<f64>) -> Result<f64, Dia
     })?;
     check_positive(field, speed)?;
     Ok(speed)
+}
+
+fn gcd(a: u32, b: u32) -> u32 {
+    if b == 0 { a } else { gcd(b, a % b) }
 }

@@ -20,6 +20,7 @@ pub mod kinematics;
 pub mod line_snr;
 pub mod settings;
 pub mod stats;
+pub mod sun_template;
 pub mod whole_periods;
 
 pub use analysis::{AnalysedSignal, Analysis, FigureData, KurtogramChoice, analyse};

@@ -214,12 +214,21 @@ pub struct DecisionThresholds {
     /// Ring crack also when peak-to-peak / baseline peak-to-peak falls below
     /// this (none: the peak-to-peak ratio is reported but not used).
     pub ring_peak_to_peak_ratio: Option<f64>,
+    /// False-alarm probability of the model-based sun-crack test
+    /// ([`crate::sun_template`]) on a healthy signal.
+    #[serde(default = "default_sun_template_false_alarm")]
+    pub sun_template_false_alarm: f64,
+}
+
+fn default_sun_template_false_alarm() -> f64 {
+    1e-3
 }
 
 impl Default for DecisionThresholds {
     /// Uncalibrated defaults: 10 dB (a line ten times its local noise
     /// floor, which white noise alone exceeds with probability ≈ 10⁻³ per
-    /// bin), a 15 % RMS drop, peak-to-peak not used.
+    /// bin), a 15 % RMS drop, peak-to-peak not used, a model-based sun test
+    /// at 10⁻³ false alarms.
     fn default() -> Self {
         Self {
             sun_detection: true,
@@ -227,6 +236,7 @@ impl Default for DecisionThresholds {
             ring_index: RingIndex::Rms,
             ring_ratio: 0.85,
             ring_peak_to_peak_ratio: None,
+            sun_template_false_alarm: default_sun_template_false_alarm(),
         }
     }
 }
@@ -251,6 +261,14 @@ impl DecisionThresholds {
             {
                 return Err(DiagnosisError::out_of_range(field, v, "0 < ratio < 1"));
             }
+        }
+        let alpha = self.sun_template_false_alarm;
+        if !(alpha > 0.0 && alpha < 1.0) {
+            return Err(DiagnosisError::out_of_range(
+                "sun_template_false_alarm",
+                alpha,
+                "a probability strictly between 0 and 1",
+            ));
         }
         Ok(())
     }

@@ -29,6 +29,7 @@ use crate::pipeline::{Pipeline, PipelineError};
 use epicyclic_diagnosis::Condition;
 use epicyclic_diagnosis::calibration::CalibrationCase;
 use epicyclic_signal::anti_alias::anti_alias_low_pass;
+use epicyclic_signal::resample::resample_cubic;
 
 /// End of the anti-alias pass band as a fraction of the sensor rate (the
 /// stop band starts at half the rate); 0.4 f_s is the usual pass band of a
@@ -189,31 +190,6 @@ pub fn case_config(
     Ok(config)
 }
 
-/// Catmull–Rom interpolation of the uniformly sampled `values` (first sample
-/// at `start_s`, step `step_s`) at the times `k/rate_hz`, `k = 0..count`.
-pub fn resample_cubic(
-    values: &[f64],
-    start_s: f64,
-    step_s: f64,
-    rate_hz: f64,
-    count: usize,
-) -> Vec<f64> {
-    let n = values.len();
-    let at = |i: isize| values[i.clamp(0, n as isize - 1) as usize];
-    (0..count)
-        .map(|k| {
-            let x = ((k as f64 / rate_hz - start_s) / step_s).max(0.0);
-            let i = x.floor() as isize;
-            let t = x - i as f64;
-            let (p0, p1, p2, p3) = (at(i - 1), at(i), at(i + 1), at(i + 2));
-            0.5 * (2.0 * p1
-                + (p2 - p0) * t
-                + (2.0 * p0 - 5.0 * p1 + 4.0 * p2 - p3) * t * t
-                + (3.0 * (p1 - p2) + p3 - p0) * t * t * t)
-        })
-        .collect()
-}
-
 /// Deviation of the sensor noise `snr_db` below the mean square of
 /// `signal` (see the module documentation).
 pub fn sensor_noise_sigma(signal: &[f64], snr_db: f64) -> f64 {
@@ -244,8 +220,18 @@ pub fn simulate_clean_strain(
     case: &CalibrationCase,
     settings: &SensorSettings,
 ) -> Result<Vec<f64>, SensorSignalError> {
-    let config = case_config(base, case, settings)?;
-    let outcome = pipeline.run(&config, &|_, _| {})?;
+    clean_strain_of(pipeline, &case_config(base, case, settings)?, settings)
+}
+
+/// Noise-free strain at the gauge of a case's configuration (from
+/// [`case_config`], possibly altered), anti-alias filtered and sampled at
+/// the sensor rate of `settings`.
+pub fn clean_strain_of(
+    pipeline: &mut Pipeline,
+    config: &Config,
+    settings: &SensorSettings,
+) -> Result<Vec<f64>, SensorSignalError> {
+    let outcome = pipeline.run(config, &|_, _| {})?;
     let run = &outcome.strain;
     let strain = run
         .strain

@@ -2,9 +2,10 @@
 //! mapping, cubic resampling and the sensor noise.
 
 use epicyclic::config::{ConfigSource, load};
-use epicyclic::sensor_signal::{SensorSettings, add_sensor_noise, case_config, resample_cubic};
+use epicyclic::sensor_signal::{SensorSettings, add_sensor_noise, case_config};
 use epicyclic_diagnosis::Condition;
 use epicyclic_diagnosis::calibration::CalibrationCase;
+use epicyclic_signal::resample::resample_cubic;
 
 fn case(class: Condition, depth_m: f64) -> CalibrationCase {
     CalibrationCase {

@@ -18,6 +18,7 @@ pub mod kurtogram;
 pub mod lempel_ziv;
 pub mod peaks;
 pub mod read;
+pub mod resample;
 pub mod spectrum;
 pub mod stft_kurtosis;
 

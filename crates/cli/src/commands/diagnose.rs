@@ -34,7 +34,7 @@ pub struct Args {
 }
 
 /// Runs the command.
-pub fn run(args: Args, _global: &Global) -> anyhow::Result<()> {
+pub fn run(args: Args, global: &Global) -> anyhow::Result<()> {
     let config = args.source.load()?;
     let calibration = match (&args.calibration, &args.source.preset, &args.source.config) {
         (Some(path), _, _) => read_calibration(path)?,
@@ -55,6 +55,12 @@ pub fn run(args: Args, _global: &Global) -> anyhow::Result<()> {
         }
     };
     let input = args.input.load()?;
+    if !global.quiet {
+        eprintln!(
+            "simulating the model-based sun-crack test's templates for this gearbox and speed \
+             (one healthy run, one per crack class and calibrated depth)…"
+        );
+    }
     let (result, summary) = diagnose_signal(
         &config,
         &calibration,

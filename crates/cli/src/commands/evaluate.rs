@@ -34,6 +34,11 @@ pub struct Args {
     /// Highest sun speed, r/min.
     #[arg(long, default_value_t = 900.0)]
     max_speed_rpm: f64,
+    /// Record length as a multiple of the shortest the detection flow
+    /// accepts (at least 1; longer records let the model-based sun test see
+    /// shallower cracks).
+    #[arg(long, default_value_t = 1.25)]
+    duration_margin: f64,
     /// Folder for confusion.json and confusion.md.
     #[arg(long, default_value = "runs/evaluate")]
     out: PathBuf,
@@ -58,6 +63,7 @@ pub fn run(args: Args, global: &Global) -> anyhow::Result<()> {
         snr_db: args.snr_db,
         seed: args.seed,
         speed_range_rpm: [args.min_speed_rpm, args.max_speed_rpm],
+        duration_margin: args.duration_margin,
         ..EvaluationRequest::default()
     };
     let bar = ResponseProgress::new(global.quiet, "evaluation runs");

@@ -32,6 +32,7 @@ use crate::error::DiagnosisError;
 use crate::frequencies::FaultFrequencyMap;
 use crate::settings::{DecisionThresholds, DetectionSettings, RingIndex};
 use crate::stats::percentile;
+use crate::sun_template::SunTemplateEvidence;
 pub use curve::{DepthEstimate, IndexCurve, Trend};
 pub use fingerprint::{GearboxFingerprint, SensorDescription};
 pub use plan::{
@@ -272,6 +273,7 @@ impl Calibration {
                 ring_index,
                 ring_ratio: ring_threshold,
                 ring_peak_to_peak_ratio: p2p_threshold,
+                ..DecisionThresholds::default()
             },
             sun_detectable_depth_m: sun_separation.map(|(_, d)| d),
             ring_detectable_depth_m: ring_depth,
@@ -376,11 +378,23 @@ impl Calibration {
     ) -> Result<Option<DepthEstimate>, DiagnosisError> {
         match diagnosis.verdict {
             Condition::Healthy => Ok(None),
-            Condition::SunCrack => self
-                .sun_lempel_ziv
+            Condition::SunCrack => match diagnosis
+                .evidence
+                .sun_template
                 .as_ref()
-                .map(|curve| curve.estimate_depth(diagnosis.evidence.analysis.lempel_ziv))
-                .transpose(),
+                .filter(|t| t.present)
+            {
+                Some(t) => Ok(Some(DepthEstimate {
+                    depth_m: t.depth_m,
+                    interval_m: t.depth_interval_m,
+                    within_calibrated_range: t.depth_within_curve,
+                })),
+                None => self
+                    .sun_lempel_ziv
+                    .as_ref()
+                    .map(|curve| curve.estimate_depth(diagnosis.evidence.analysis.lempel_ziv))
+                    .transpose(),
+            },
             Condition::RingCrack => self
                 .ring_curve
                 .estimate_depth(diagnosis.evidence.ring_ratio)
@@ -391,13 +405,16 @@ impl Calibration {
     /// The whole flow with this calibration: checks that it applies to
     /// `gearbox` (whose sensor sampling rate is the signal's) at
     /// `speed_rpm` (sun input, ring fixed), diagnoses `signal` with the
-    /// calibration's settings, baseline and thresholds, and estimates the
-    /// depth.
+    /// calibration's settings, baseline and thresholds and with the
+    /// model-based sun test's outcome `sun_template` when it was run, and
+    /// estimates the depth (from the sun test's amplitude when it is
+    /// positive).
     pub fn diagnose(
         &self,
         signal: &[f64],
         gearbox: &GearboxFingerprint,
         speed_rpm: f64,
+        sun_template: Option<&SunTemplateEvidence>,
     ) -> Result<CalibratedDiagnosis, DiagnosisError> {
         self.validate()?;
         gearbox.validate()?;
@@ -411,6 +428,7 @@ impl Calibration {
             &self.settings,
             &self.baseline,
             &self.thresholds,
+            sun_template,
         )?;
         let estimate = self.estimate_depth(&diagnosis)?;
         let (depth_m, depth_interval_m, within) = match estimate {

@@ -4,11 +4,15 @@
 //! spectrum with the fault lines marked, index-versus-depth curve with the
 //! signal placed on it).
 
+use super::calibrate::sun_templates::model_sun_test;
 use super::calibrate::{CalibrateError, sensor_fingerprint};
 use crate::config::Config;
 use crate::output::OutputDir;
+use crate::pipeline::Pipeline;
 use crate::plot::{Heatmap, HighlightedCells, LineChart, Series, VerticalMarker, save_figure};
+use crate::sensor_signal::SensorSettings;
 use epicyclic_diagnosis::calibration::{CalibratedDiagnosis, Calibration, IndexCurve};
+use epicyclic_diagnosis::sun_template::SunTemplateEvidence;
 use epicyclic_diagnosis::{Condition, LineKind, require_speed_rpm};
 use serde::Serialize;
 use std::path::{Path, PathBuf};
@@ -46,6 +50,10 @@ pub struct LineEvidence {
 pub struct EvidenceSummary {
     /// The decision in words.
     pub reason: String,
+    /// The model-based sun-crack test (templates simulated for the gearbox
+    /// at this speed): its statistic, threshold, best crack class and
+    /// amplitude.
+    pub sun_template: Option<SunTemplateEvidence>,
     /// Sun-fault line statistic, dB.
     pub sun_line_snr_db: f64,
     /// Its threshold, dB.
@@ -107,8 +115,11 @@ pub struct DiagnoseSummary {
 
 /// Diagnoses `signal` (sampled at `sampling_rate_hz`, sun at `speed_rpm`,
 /// gauge at the root of ring tooth `gauge_tooth`) on `config`'s gearbox
-/// with `calibration`. A missing speed, a calibration for another gearbox
-/// or sensor, or too short a signal is an error saying what to do.
+/// with `calibration`, including the model-based sun-crack test, whose
+/// templates are simulated here for the gearbox at this speed
+/// ([`super::calibrate::sun_templates::model_sun_test`]). A missing speed, a
+/// calibration for another gearbox or sensor, or too short a signal is an
+/// error saying what to do.
 pub fn diagnose_signal(
     config: &Config,
     calibration: &Calibration,
@@ -119,7 +130,24 @@ pub fn diagnose_signal(
 ) -> Result<(CalibratedDiagnosis, DiagnoseSummary), CalibrateError> {
     let speed_rpm = require_speed_rpm("speed_rpm", speed_rpm)?;
     let fingerprint = sensor_fingerprint(config, gauge_tooth, sampling_rate_hz)?;
-    let result = calibration.diagnose(signal, &fingerprint, speed_rpm)?;
+    // the flow without the model-based test first: a signal it refuses
+    // (too short, another gearbox or rate) is refused before anything is
+    // simulated
+    calibration.diagnose(signal, &fingerprint, speed_rpm, None)?;
+    let sensor = SensorSettings {
+        sampling_rate_hz,
+        gauge_tooth,
+        ..SensorSettings::default()
+    };
+    let sun_test = model_sun_test(
+        &mut Pipeline::default(),
+        config,
+        calibration,
+        speed_rpm,
+        &sensor,
+        signal,
+    )?;
+    let result = calibration.diagnose(signal, &fingerprint, speed_rpm, Some(&sun_test))?;
     let e = &result.diagnosis.evidence;
     let a = &e.analysis;
     let summary = DiagnoseSummary {
@@ -132,6 +160,7 @@ pub fn diagnose_signal(
         duration_s: a.duration_s,
         evidence: EvidenceSummary {
             reason: e.reason.clone(),
+            sun_template: e.sun_template.clone(),
             sun_line_snr_db: e.sun_line_snr_db,
             sun_line_threshold_db: e.thresholds.sun_line_snr_db,
             lempel_ziv_normalised: a.lempel_ziv,

@@ -16,6 +16,7 @@
 //! ([`epicyclic_diagnosis::detectability`]): the report states the upper
 //! bound on the expected fraction of right verdicts next to the one reached.
 
+use super::sun_templates::model_sun_test;
 use super::{CalibrateError, sensor_fingerprint, signal_duration_s};
 use crate::config::Config;
 use crate::pipeline::{Pipeline, RingCache};
@@ -84,6 +85,10 @@ pub struct EvaluatedRun {
     pub ring_ratio: f64,
     /// Lempel–Ziv over the healthy baseline.
     pub lempel_ziv_ratio: f64,
+    /// Statistic of the model-based sun-crack test
+    /// ([`epicyclic_diagnosis::sun_template`]).
+    #[serde(default)]
+    pub sun_template_z: f64,
     /// Matched-filter deflection `‖crack − healthy‖/σ` of a crack run's
     /// noise-free signal against its healthy twin at the run's noise
     /// deviation σ (none for a healthy run).
@@ -166,6 +171,13 @@ pub fn draw_cases(
             field: "runs",
             value: request.runs.to_string(),
             allowed: "at least 3 (one per class)".to_string(),
+        });
+    }
+    if !(request.duration_margin.is_finite() && request.duration_margin >= 1.0) {
+        return Err(CalibrateError::Invalid {
+            field: "duration_margin",
+            value: request.duration_margin.to_string(),
+            allowed: "a finite multiple >= 1 of the shortest record".to_string(),
         });
     }
     let [low, high] = request.speed_range_rpm;
@@ -254,7 +266,16 @@ pub fn evaluate(
                 let sigma = sensor_noise_sigma(&clean, request.snr_db);
                 Some(matched_filter_deflection(&clean, &healthy, sigma)?)
             };
-            let result = calibration.diagnose(&signal, &fingerprint, case.speed_rpm)?;
+            let sun_test = model_sun_test(
+                &mut pipeline,
+                config,
+                calibration,
+                case.speed_rpm,
+                &sensor,
+                &signal,
+            )?;
+            let result =
+                calibration.diagnose(&signal, &fingerprint, case.speed_rpm, Some(&sun_test))?;
             progress(done.fetch_add(1, Ordering::Relaxed) + 1, total);
             let evidence = &result.diagnosis.evidence;
             Ok(EvaluatedRun {
@@ -270,6 +291,7 @@ pub fn evaluate(
                 sun_line_snr_db: evidence.sun_line_snr_db,
                 ring_ratio: evidence.ring_ratio,
                 lempel_ziv_ratio: evidence.lempel_ziv_ratio,
+                sun_template_z: sun_test.z,
                 matched_filter_deflection,
             })
         })

@@ -12,6 +12,7 @@
 //! ([`epicyclic_diagnosis::line_snr::required_duration_s`]).
 
 pub mod evaluate;
+pub mod sun_templates;
 
 pub use epicyclic_diagnosis::Condition;
 pub use epicyclic_diagnosis::calibration::{Calibration, CalibrationCase, Shard};
@@ -73,8 +74,8 @@ pub enum CalibrateError {
 /// The detection settings of a calibration from simulated ring root strain:
 /// the defaults with the ring crack graded by the mean strain
 /// ([`RingIndex::Mean`]) and a sun crack that no depth of the sweep
-/// separates accepted as undetectable (the sun-crack verdict off) rather
-/// than refused. In the simulated strain a crack opening into the
+/// separates by its lines accepted as such (the sun-line verdict off,
+/// the model-based sun test still on) rather than refused. In the simulated strain a crack opening into the
 /// gauged root space lowers the mean root strain steadily with depth
 /// (wind-testbench, 600 r/min: −3 % at 1.5 mm, −6 % at 4 mm), while the
 /// RMS first falls and then rises again as the tensile peak grows (−1.5 %,
