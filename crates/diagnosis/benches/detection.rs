@@ -72,7 +72,6 @@ fn benches(c: &mut Criterion) {
                 &settings,
                 &baseline,
                 &DecisionThresholds::default(),
-                None,
             )
             .unwrap()
         })

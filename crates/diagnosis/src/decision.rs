@@ -293,8 +293,9 @@ pub fn decide(
     ))
 }
 
-/// The whole flow: [`analyse`] then [`decide`] (with the model-based sun
-/// test's outcome `sun_template`, when it was run).
+/// The whole flow: [`analyse`] then [`decide`] (without the model-based
+/// sun test, which needs the simulator:
+/// [`crate::calibration::Calibration::with_sun_test`]).
 pub fn diagnose(
     signal: &[f64],
     sampling_rate_hz: f64,
@@ -302,10 +303,9 @@ pub fn diagnose(
     settings: &DetectionSettings,
     baseline: &HealthyBaseline,
     thresholds: &DecisionThresholds,
-    sun_template: Option<&SunTemplateEvidence>,
 ) -> Result<Diagnosis, DiagnosisError> {
     let AnalysedSignal { analysis, figures } = analyse(signal, sampling_rate_hz, map, settings)?;
-    let (verdict, evidence) = decide(&analysis, baseline, thresholds, sun_template)?;
+    let (verdict, evidence) = decide(&analysis, baseline, thresholds, None)?;
     Ok(Diagnosis {
         verdict,
         evidence,

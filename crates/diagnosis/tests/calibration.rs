@@ -262,7 +262,7 @@ fn calibration_for_another_gearbox_is_rejected() {
     assert!(err.to_string().contains("another gearbox"), "{err}");
     let signal = common::noisy(common::HEALTHY, 2.0, common::noise_std_20db(), 1);
     assert!(matches!(
-        cal.diagnose(&signal, &fingerprint(100), 600.0, None),
+        cal.diagnose(&signal, &fingerprint(100), 600.0),
         Err(DiagnosisError::GearboxMismatch { .. })
     ));
     let own = fingerprint(99);

@@ -40,7 +40,6 @@ fn verdict_of(
         &DetectionSettings::default(),
         baseline,
         &DecisionThresholds::default(),
-        None,
     )
     .unwrap()
 }
@@ -290,7 +289,6 @@ fn bad_input_is_named() {
         &settings,
         &base,
         &thresholds,
-        None,
     )
     .unwrap_err();
     assert!(err.to_string().contains("ring_ratio"), "{err}");

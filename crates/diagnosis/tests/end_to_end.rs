@@ -88,7 +88,7 @@ fn calibrate_then_diagnose() {
             speed_rpm: SUN_RPM,
             seed: 40,
         };
-        cal.diagnose(&signal(&case, std), &gearbox(), SUN_RPM, None)
+        cal.diagnose(&signal(&case, std), &gearbox(), SUN_RPM)
             .unwrap()
     };
     let healthy = probe(Condition::Healthy, 0.0);

@@ -27,7 +27,7 @@ pub mod fingerprint;
 pub mod plan;
 pub mod run;
 
-use crate::decision::{Condition, Diagnosis, HealthyBaseline, diagnose};
+use crate::decision::{Condition, Diagnosis, HealthyBaseline, decide, diagnose};
 use crate::error::DiagnosisError;
 use crate::frequencies::FaultFrequencyMap;
 use crate::settings::{DecisionThresholds, DetectionSettings, RingIndex};
@@ -405,16 +405,13 @@ impl Calibration {
     /// The whole flow with this calibration: checks that it applies to
     /// `gearbox` (whose sensor sampling rate is the signal's) at
     /// `speed_rpm` (sun input, ring fixed), diagnoses `signal` with the
-    /// calibration's settings, baseline and thresholds and with the
-    /// model-based sun test's outcome `sun_template` when it was run, and
-    /// estimates the depth (from the sun test's amplitude when it is
-    /// positive).
+    /// calibration's settings, baseline and thresholds, and estimates the
+    /// depth.
     pub fn diagnose(
         &self,
         signal: &[f64],
         gearbox: &GearboxFingerprint,
         speed_rpm: f64,
-        sun_template: Option<&SunTemplateEvidence>,
     ) -> Result<CalibratedDiagnosis, DiagnosisError> {
         self.validate()?;
         gearbox.validate()?;
@@ -428,8 +425,37 @@ impl Calibration {
             &self.settings,
             &self.baseline,
             &self.thresholds,
-            sun_template,
         )?;
+        self.graded(diagnosis)
+    }
+
+    /// `plain` (a [`Self::diagnose`] result) decided again with the outcome
+    /// of the model-based sun-crack test on the same signal, and graded by
+    /// the test's amplitude when it is positive.
+    pub fn with_sun_test(
+        &self,
+        plain: CalibratedDiagnosis,
+        sun_test: &SunTemplateEvidence,
+    ) -> Result<CalibratedDiagnosis, DiagnosisError> {
+        let Diagnosis {
+            evidence, figures, ..
+        } = plain.diagnosis;
+        let (verdict, evidence) = decide(
+            &evidence.analysis,
+            &self.baseline,
+            &self.thresholds,
+            Some(sun_test),
+        )?;
+        self.graded(Diagnosis {
+            verdict,
+            evidence,
+            figures,
+        })
+    }
+
+    /// `diagnosis` with its depth estimate (an interval up to the shallowest
+    /// detectable depth when none is found).
+    fn graded(&self, diagnosis: Diagnosis) -> Result<CalibratedDiagnosis, DiagnosisError> {
         let estimate = self.estimate_depth(&diagnosis)?;
         let (depth_m, depth_interval_m, within) = match estimate {
             Some(e) => (e.depth_m, e.interval_m, e.within_calibrated_range),

@@ -133,7 +133,7 @@ pub fn diagnose_signal(
     // the flow without the model-based test first: a signal it refuses
     // (too short, another gearbox or rate) is refused before anything is
     // simulated
-    calibration.diagnose(signal, &fingerprint, speed_rpm, None)?;
+    let plain = calibration.diagnose(signal, &fingerprint, speed_rpm)?;
     let sensor = SensorSettings {
         sampling_rate_hz,
         gauge_tooth,
@@ -147,7 +147,7 @@ pub fn diagnose_signal(
         &sensor,
         signal,
     )?;
-    let result = calibration.diagnose(signal, &fingerprint, speed_rpm, Some(&sun_test))?;
+    let result = calibration.with_sun_test(plain, &sun_test)?;
     let e = &result.diagnosis.evidence;
     let a = &e.analysis;
     let summary = DiagnoseSummary {

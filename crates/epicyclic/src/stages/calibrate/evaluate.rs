@@ -274,8 +274,8 @@ pub fn evaluate(
                 &sensor,
                 &signal,
             )?;
-            let result =
-                calibration.diagnose(&signal, &fingerprint, case.speed_rpm, Some(&sun_test))?;
+            let plain = calibration.diagnose(&signal, &fingerprint, case.speed_rpm)?;
+            let result = calibration.with_sun_test(plain, &sun_test)?;
             progress(done.fetch_add(1, Ordering::Relaxed) + 1, total);
             let evidence = &result.diagnosis.evidence;
             Ok(EvaluatedRun {
