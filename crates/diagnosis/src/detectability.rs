@@ -145,8 +145,9 @@ mod tests {
         assert!((balanced_accuracy_bound(&[vec![0.0], vec![0.0]]) - 1.0 / 3.0).abs() < 1e-15);
         assert!((balanced_accuracy_bound(&[vec![40.0], vec![40.0]]) - 1.0).abs() < 1e-15);
         let one = balanced_accuracy_bound(&[vec![2.0, 4.0], vec![]]);
-        let expected = 1.0 - (normal_tail(1.0) + normal_tail(2.0)) / 3.0;
-        assert!((one - expected).abs() < 1e-15);
+        // Q(1), Q(2) from Abramowitz & Stegun (1964) Table 26.1
+        let expected = 1.0 - (0.158_655_253_931_457 + 0.022_750_131_948_179_2) / 3.0;
+        assert!((one - expected).abs() < 1e-13);
         assert!(matched_filter_deflection(&[1.0], &[1.0, 2.0], 1.0).is_err());
         assert!(normal_tail_inverse(0.0).is_err() && normal_tail_inverse(1.0).is_err());
         assert!(matched_filter_deflection(&[1.0], &[1.0], 0.0).is_err());

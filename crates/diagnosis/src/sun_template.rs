@@ -62,10 +62,9 @@ pub struct SunCrackTemplates {
     /// Per crack class, its change over one fault cycle with the part that
     /// repeats every planet pass removed, `b·M` samples.
     pub classes: Vec<Vec<f64>>,
-    /// Crack depth of the templates, m.
-    pub depth_m: f64,
     /// Relative amplitude of the change against depth: `[depth_m,
-    /// amplitude]` rising from `[0, 0]` to `[depth_m, 1]`.
+    /// amplitude]` rising from `[0, 0]` to `[template depth, 1]` (the
+    /// templates' crack is its last point).
     pub depth_curve: Vec<[f64; 2]>,
 }
 
@@ -219,7 +218,6 @@ impl SunCrackTemplates {
             planets,
             healthy_pass_profile: profile.iter().map(|v| v - mean).collect(),
             classes,
-            depth_m,
             depth_curve,
         })
     }
