@@ -73,6 +73,7 @@ fn bad_cracks_give_errors_naming_the_field() {
         ("ring:depth_mm=1,tooth=100", "stiffness.crack.tooth"),
         ("planet:depth_mm=1,planet=4", "stiffness.crack.planet"),
         ("sun:depth_mm=30,angle_deg=60", "depth_mm = 30"),
+        ("ring:depth_mm=20,angle_deg=45", "depth_mm = 20"),
         ("moon:depth_mm=1", "unknown gear 'moon'"),
         ("sun:depth=1", "unknown key 'depth'"),
         ("sun:depth_mm=abc", "is not a number"),

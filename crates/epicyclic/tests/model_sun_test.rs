@@ -4,14 +4,11 @@
 //! 9 (the class of tooth 1, one planet pass later or earlier), so the test
 //! has to find the class and the shift itself. A 4 mm sun crack must be
 //! found with a z near its matched-filter deflection and graded near 4 mm;
-//! a healthy signal and a ring crack must stay far below it (under half its
-//! z). They are not held under the threshold: at this speed the healthy
-//! simulated strain carries mesh ringing near 3 kHz that does not repeat
-//! with the carrier (0.84 µε RMS in the full preset's strain, against
-//! 3.5 µε of sensor noise at 20 dB), which the
-//! Gaussian null of the test does not describe, and one of the two noise
-//! seeds crosses the threshold with z = 4.5 (the confusion study's one
-//! false alarm in 20 healthy runs has the same cause, at 365 r/min).
+//! a healthy signal and a ring crack must stay below the threshold and
+//! under half its z. (Before the whole-cycle fix of the stiffness tables in
+//! 0.2.0 they could not be held under the threshold: the healthy strain
+//! carried a part that did not repeat with the carrier, and one of the two
+//! noise seeds crossed it with z = 4.5.)
 
 mod common;
 
@@ -89,7 +86,10 @@ fn the_model_based_test_finds_a_sun_crack_of_another_tooth_and_ignores_the_rest(
         for seed in [21, 22] {
             let e = test(clean, seed);
             eprintln!("{name}: z {:.2} (threshold {:.2})", e.z, e.threshold_z);
-            assert!(e.z < 0.5 * found.z, "{name}: {e:?}");
+            assert!(
+                !e.present && e.z < e.threshold_z && e.z < 0.5 * found.z,
+                "{name}: {e:?}"
+            );
         }
     }
 }

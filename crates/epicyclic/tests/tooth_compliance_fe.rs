@@ -29,7 +29,8 @@
 //! global bending of the ring between its supports — which the crack's cut
 //! into the rim would soften, a ring effect outside any tooth model — is
 //! kept out. The potential-energy value is `C(cracked) − C(healthy)` of the
-//! cantilever, reduced section plus crack opening.
+//! cantilever; its ring crack runs into the rim too (`CrackPath::IntoRim`),
+//! so it is the crack opening alone.
 
 use epicyclic::config::{self, ConfigSource};
 use epicyclic_gear::{Gear, ProfileResolution};
@@ -38,7 +39,7 @@ use epicyclic_ring::mesh::{CrackSpec, FlankSide, MeshDensity, ToothedRingMesh, T
 use epicyclic_ring::support::{SupportKind, SupportSpec};
 use epicyclic_ring::{Material, RingModel};
 use epicyclic_stiffness::{
-    FilletNotch, RootCrack, ToothCompliance, ToothGeometry, cantilever_compliance,
+    CrackPath, FilletNotch, RootCrack, ToothCompliance, ToothGeometry, cantilever_compliance,
     edge_crack_stress_intensity, tooth_from_gear,
 };
 
@@ -82,7 +83,11 @@ fn pe_terms(s: &Setup, depth_m: f64) -> ToothCompliance {
     let load = tooth.load_at_radius(s.gear.pitch_radius_m());
     let cut = RootCrack::new(depth_m, CRACK_ANGLE_DEG)
         .unwrap()
-        .cut(tooth.profile(), tooth.crack_start_distance_m())
+        .cut(
+            tooth.profile(),
+            tooth.crack_start_distance_m(),
+            CrackPath::of(tooth.kind()),
+        )
         .unwrap();
     let material =
         epicyclic_stiffness::Material::new(s.material.youngs_modulus_pa, s.material.poisson_ratio)
@@ -400,21 +405,22 @@ fn healthy_tooth_compliance_matches_potential_energy_within_20_percent() {
 }
 
 /// Issue #3 fallback: the compliance a 45° root crack adds to the ring
-/// tooth loaded at the pitch point, potential energy (reduced section +
-/// crack opening loaded by the fillet notch stress, `C(cracked) −
-/// C(healthy)`) against the plane-stress FE ring with an open seam
-/// (work-conjugate change on the held rim, see the module docs), both as a
-/// percentage of the potential-energy healthy tooth compliance 3.142e-10
-/// m/N. A third, independent evaluation decides which of the two is right:
-/// linear-elastic fracture mechanics (half-plane edge crack weight
-/// function, energy balance) applied to the stress the *uncracked* FE ring
-/// carries across the crack path.
+/// tooth loaded at the pitch point, potential energy (`C(cracked) −
+/// C(healthy)`: a crack into the rim leaves the tooth's sections intact and
+/// adds its opening, an edge crack of its whole length loaded by the fillet
+/// notch stress) against the plane-stress FE ring with an open seam running
+/// the same way (work-conjugate change on the held rim, see the module
+/// docs), both as a percentage of the potential-energy healthy tooth
+/// compliance 3.142e-10 m/N. A third, independent evaluation shows where the
+/// difference comes from: the same fracture mechanics (half-plane edge crack
+/// weight function, energy balance) applied to the stress the *uncracked*
+/// FE ring carries across the crack path.
 ///
-/// | crack | FE refinement 3 (4) | LEFM on the FE stress | PE = section + opening | PE / FE |
+/// | crack | FE refinement 3 (4) | LEFM on the FE stress | PE opening | PE / FE |
 /// |---|---|---|---|---|
-/// | 2 mm | 31.2 (31.6) % | 38.0 % | 24.0 = 3.3 + 20.6 % | 0.77 |
-/// | 3 mm | 53.4 % | 60.6 % | 45.2 = 9.6 + 35.6 % | 0.85 |
-/// | 4 mm | 77.1 (77.5) % | 80.1 % | 72.8 = 20.7 + 52.1 % | 0.94 |
+/// | 2 mm | 31.2 (31.6) % | 38.0 % | 31.0 % | 0.99 |
+/// | 3 mm | 53.4 % | 60.6 % | 49.0 % | 0.92 |
+/// | 4 mm | 77.1 (77.5) % | 80.1 % | 64.9 % | 0.84 |
 ///
 /// The FE crack compliance is converged (1.2 % and 0.5 % from refinement 3
 /// to 4) and agrees with fracture mechanics on its own stress field within
@@ -425,12 +431,11 @@ fn healthy_tooth_compliance_matches_potential_energy_within_20_percent() {
 /// stress across the crack path, as multiples of the nominal beam stress at
 /// the crack start: 3.27 vs 3.23 at the mouth, 1.23 vs 1.40 at 1 mm, 0.76
 /// vs 0.88 at 2 mm, 0.25 vs 0.30 at 4 mm (within 20 %, asserted). With it
-/// the potential-energy crack compliance is within 20 % of the FE at 3 and
-/// 4 mm (−15 %, −6 %) but not at 2 mm (−23 %, asserted within 25 %): its
-/// notch field runs 12–17 % below the FE stress beyond the mouth, which a
-/// short crack feels most. The test also asserts that both models grow
-/// with depth, the opening term is positive and the potential-energy model
-/// stays below the FE (it under-rates the crack, never over-rates it).
+/// the potential-energy crack compliance is within 20 % of the FE at every
+/// depth (asserted): its notch field running 12–17 % below the FE stress
+/// beyond the mouth makes it fall behind the FE as the crack deepens. The
+/// test also asserts that both models grow with depth and that the crack
+/// leaves the potential-energy tooth's beam terms exactly as they were.
 #[test]
 fn cracked_tooth_compliance_increase_against_the_ring_fe() {
     let s = setup();
@@ -451,10 +456,10 @@ fn cracked_tooth_compliance_increase_against_the_ring_fe() {
     let arm = cos_a * (load.distance_from_root_m - start) - load.offset_from_centreline_m * sin_a;
     let nominal = 6.0 * arm / (s.face_width_m * width * width) - sin_a / (s.face_width_m * width);
     // The stress the potential-energy crack-opening term puts on its own
-    // crack faces (square to the centreline) at the same distances from the
-    // mouth: nominal beam stress plus the ISO 6336-3 / Kirsch notch excess
-    // (the FE path runs within 15° of the fillet normal, so in both models
-    // the distance from the mouth is about the depth below the surface).
+    // crack faces at the same distances from the mouth: nominal beam stress
+    // plus the ISO 6336-3 / Kirsch notch excess (the FE path runs within 15°
+    // of the fillet normal, so in both models the distance from the mouth is
+    // about the depth below the surface).
     let bending_arm = arm / cos_a;
     let notch = FilletNotch::from_fillet(
         width,
@@ -479,6 +484,29 @@ fn cracked_tooth_compliance_increase_against_the_ring_fe() {
             "notch stress at {depth_m} m: PE {pe_ratio}, FE {fe_ratio}"
         );
     }
+    // The crack follows the fillet normal closely, so that the distance along
+    // it is about the depth below the surface (the premise of both opening
+    // models): angle between the crack and the inward fillet normal at the
+    // mouth.
+    let position = fillet_position_at(&ring, start) * ring.split_fillet_parameter;
+    let (before, after) = (
+        ring.gear.fillet_point(position - 1e-6),
+        ring.gear.fillet_point(position + 1e-6),
+    );
+    let tangent_deg = (after[1] - before[1])
+        .atan2(after[0] - before[0])
+        .to_degrees();
+    let crack_deg = CRACK_ANGLE_DEG
+        .to_radians()
+        .cos()
+        .atan2(-CRACK_ANGLE_DEG.to_radians().sin())
+        .to_degrees();
+    let off_normal = ((crack_deg - tangent_deg).rem_euclid(180.0) - 90.0).abs();
+    println!("crack {off_normal:.1}° off the fillet normal at the mouth");
+    assert!(
+        off_normal < 15.0,
+        "crack {off_normal}° off the fillet normal"
+    );
     let mut last = (0.0, 0.0);
     for depth_m in [2e-3, 3e-3, 4e-3] {
         let fe = {
@@ -487,19 +515,29 @@ fn cracked_tooth_compliance_increase_against_the_ring_fe() {
         };
         let lefm = weight_function_compliance(&s, &stress, path_m, depth_m);
         let cracked = pe_terms(&s, depth_m);
+        let healthy_terms = pe_terms(&s, 0.0);
+        assert_eq!(
+            (
+                cracked.bending_m_per_n,
+                cracked.shear_m_per_n,
+                cracked.axial_m_per_n
+            ),
+            (
+                healthy_terms.bending_m_per_n,
+                healthy_terms.shear_m_per_n,
+                healthy_terms.axial_m_per_n
+            ),
+            "a crack into the rim cuts no section of the tooth"
+        );
         let pe = cracked.total_m_per_n() - pe_healthy;
-        let opening = cracked.crack_opening_m_per_n;
         let percent = |c: f64| 100.0 * c / pe_healthy;
         println!(
             "crack {:.0} mm at {CRACK_ANGLE_DEG}°, added compliance / PE healthy: FE {:.1} %, \
-             LEFM on the FE stress {:.1} %, PE {:.1} % (section {:.1} % + opening {:.1} %), \
-             PE / FE = {:.2}",
+             LEFM on the FE stress {:.1} %, PE opening {:.1} %, PE / FE = {:.2}",
             depth_m * 1e3,
             percent(fe),
             percent(lefm),
             percent(pe),
-            percent(pe - opening),
-            percent(opening),
             pe / fe
         );
         if depth_m != 3e-3 {
@@ -525,14 +563,8 @@ fn cracked_tooth_compliance_increase_against_the_ring_fe() {
             "not growing with depth: PE {pe}, FE {fe}, before {last:?}"
         );
         assert!(
-            opening > 0.0 && pe < fe,
-            "{:.0} mm: PE {pe} m/N, FE {fe} m/N",
-            depth_m * 1e3
-        );
-        let limit = if depth_m < 3e-3 { 0.25 } else { 0.20 };
-        assert!(
-            (pe / fe - 1.0).abs() < limit,
-            "{:.0} mm: PE {pe} m/N vs FE {fe} m/N beyond {limit}",
+            (pe / fe - 1.0).abs() < 0.20,
+            "{:.0} mm: PE {pe} m/N vs FE {fe} m/N beyond 20 %",
             depth_m * 1e3
         );
         last = (pe, fe);

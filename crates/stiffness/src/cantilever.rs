@@ -3,8 +3,8 @@
 //! J. Mech. Trans. Autom. Des. 109:189; Tian 2004; Chaari et al. 2009), and
 //! the opening compliance of a root crack in it.
 
-use crate::crack::CrackCut;
-use crate::crack_opening::{SectionLoad, crack_opening_compliance};
+use crate::crack::{CrackCut, CrackPath};
+use crate::crack_opening::{SectionLoad, crack_opening_compliance, rim_crack_opening_compliance};
 use crate::material::Material;
 use crate::notch::FilletNotch;
 use crate::profile::ToothProfile;
@@ -56,7 +56,8 @@ impl ToothCompliance {
 /// the root circle to the contact point, split where a crack makes the
 /// section jump (each stretch gets an even share of the steps).
 ///
-/// A crack contributes two terms that describe different deformations:
+/// A crack into the tooth ([`CrackPath::IntoTooth`], external teeth)
+/// contributes two terms that describe different deformations:
 /// * the reduced section above (Tian 2004): the material between the
 ///   limit line and the cracked flank carries no stress, so the beam terms
 ///   use the ligament — the extra bending and shear *along the tooth*;
@@ -70,6 +71,11 @@ impl ToothCompliance {
 ///   axial force `−sin α₁` per newton at the crack start `x_c`; a contact
 ///   below the crack start puts no moment on it and adds nothing.
 ///
+/// A crack into the rim ([`CrackPath::IntoRim`], internal teeth) leaves the
+/// tooth's sections intact and contributes its opening only
+/// ([`rim_crack_opening_compliance`]: an edge crack of its whole length `q`
+/// under the same section loads, in a half-plane).
+///
 /// The crack mouth sits in the fillet notch, so the opening term loads the
 /// crack with the notch stress of the uncracked fillet
 /// ([`FilletNotch`]: ISO 6336-3 `Y_S` from the strip width, the bending arm
@@ -81,11 +87,10 @@ impl ToothCompliance {
 /// strip with an edge crack, including the stiffness its ligament loses
 /// within about one thickness of the crack, so in principle it shares that
 /// part with the reduced-section term; on a tapered tooth the limit line
-/// only cuts sections near the root, and the ring finite element
-/// cross-check (`tooth_compliance_fe` in `epicyclic`) shows the sum still
-/// below the full crack compliance (0.77 of it at 2 mm, 0.94 at 4 mm on the
-/// `wind-testbench` ring tooth). The opening uses the same `intervals`
-/// Simpson steps over the crack depth.
+/// only cuts sections near the root. The ring finite element cross-check
+/// (`tooth_compliance_fe` in `epicyclic`) checks the crack into the rim, the
+/// one both models describe. The opening uses the same `intervals` Simpson
+/// steps over the crack depth.
 pub fn cantilever_compliance(
     profile: &ToothProfile,
     load: &ToothLoad,
@@ -97,11 +102,11 @@ pub fn cantilever_compliance(
     let d = load.distance_from_root_m;
     let h_load = load.offset_from_centreline_m;
     let (sin_a, cos_a) = load.load_angle_rad.sin_cos();
-    // The crack makes the section jump at its start (and, past the
-    // centreline, at its tip): integrate each smooth stretch on its own so
-    // Simpson's rule keeps its order.
+    // A crack into the tooth makes the section jump at its start (and, past
+    // the centreline, at its tip): integrate each smooth stretch on its own
+    // so Simpson's rule keeps its order.
     let mut breaks = vec![0.0];
-    if let Some(cut) = crack {
+    if let Some(cut) = crack.filter(|cut| cut.path == CrackPath::IntoTooth) {
         for x in [cut.start_distance_m, cut.tip_distance_m] {
             if x > 0.0 && x < d && !breaks.contains(&x) {
                 breaks.push(x);
@@ -148,7 +153,11 @@ pub fn cantilever_compliance(
             let notch = (bending_arm > 0.0).then(|| {
                 FilletNotch::from_fillet(cut.start_thickness_m, bending_arm, cut.fillet_radius_m)
             });
-            crack_opening_compliance(
+            let opening = match cut.path {
+                CrackPath::IntoTooth => crack_opening_compliance,
+                CrackPath::IntoRim => rim_crack_opening_compliance,
+            };
+            opening(
                 cut.opening_depth_m,
                 cut.start_thickness_m,
                 &section_load,
@@ -215,7 +224,10 @@ mod tests {
         let profile = ToothProfile::new(&[(0.0, h), (10e-3, h)]).unwrap();
         let crack = crate::crack::RootCrack::new(2e-3, 30.0).unwrap();
         let x_c = 1.3e-3;
-        let cut = crack.cut(&profile, x_c).unwrap().unwrap();
+        let cut = crack
+            .cut(&profile, x_c, CrackPath::IntoTooth)
+            .unwrap()
+            .unwrap();
         let d = 7e-3;
         let got = cantilever_compliance(&profile, &load(d, 0.0, 0.0), Some(&cut), &m, B, 50);
         let t2 = h + (h - 2e-3 * 0.5);

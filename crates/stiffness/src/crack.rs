@@ -6,7 +6,40 @@
 
 use crate::error::StiffnessError;
 use crate::profile::ToothProfile;
+use crate::tooth::GearKind;
 use serde::{Deserialize, Serialize};
+
+/// Which way a root crack runs from its start on the fillet.
+///
+/// * External teeth (sun, planet): into the tooth, towards the centreline and
+///   the tooth tip, the crack of Tian (2004). It cuts the sections above its
+///   start, and its opening is that of an edge crack `q sin ν` square to the
+///   centreline.
+/// * Internal teeth (ring): into the root and rim, as in the ring finite
+///   element model (`epicyclic-ring`, `mesh::crack`). On the lower fillet of
+///   an internal tooth the surface makes 40°–90° with the centreline, so a
+///   crack leaning towards the tip would hardly enter the material at all.
+///   Running into the rim, the crack leaves every tooth section above its
+///   start intact. It follows the fillet normal closely (within 15° on the
+///   `wind-testbench` ring), so its opening is that of an edge crack of its
+///   whole length `q` under the stress across its path.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum CrackPath {
+    /// Into the tooth, the section cut of Tian (2004).
+    IntoTooth,
+    /// Into the root and rim, below the crack start.
+    IntoRim,
+}
+
+impl CrackPath {
+    /// The path a root crack takes in a gear with teeth of `kind`.
+    pub fn of(kind: GearKind) -> Self {
+        match kind {
+            GearKind::External => Self::IntoTooth,
+            GearKind::Internal => Self::IntoRim,
+        }
+    }
+}
 
 /// A straight crack of depth `q` starting on the root fillet of the loaded
 /// flank (at the tooth's critical section, see `ToothGeometry`) and running
@@ -44,36 +77,55 @@ impl RootCrack {
     }
 
     /// The section cut this crack makes in `profile` when it starts at
-    /// `start_distance_m` from the root circle, or `None` for zero depth (so
-    /// a zero-depth crack runs exactly the healthy code path). Fails when the
-    /// crack leaves no ligament at some section.
+    /// `start_distance_m` from the root circle and runs along `path`, or
+    /// `None` for zero depth (so a zero-depth crack runs exactly the healthy
+    /// code path). Fails when the crack leaves no ligament at some section
+    /// (for a crack into the rim: when its extent `q sin ν` across the tooth
+    /// reaches the thickness at its start).
     pub fn cut(
         &self,
         profile: &ToothProfile,
         start_distance_m: f64,
+        path: CrackPath,
     ) -> Result<Option<CrackCut>, StiffnessError> {
         if self.depth_m == 0.0 {
             return Ok(None);
         }
         let start_half_thickness = profile.half_thickness_at(start_distance_m);
         let across = self.depth_m * self.angle_rad.sin();
+        let along = self.depth_m * self.angle_rad.cos();
         let cut = CrackCut {
+            path,
             start_distance_m,
             limit_offset_m: start_half_thickness - across,
-            tip_distance_m: start_distance_m + self.depth_m * self.angle_rad.cos(),
-            opening_depth_m: across,
+            tip_distance_m: match path {
+                CrackPath::IntoTooth => start_distance_m + along,
+                CrackPath::IntoRim => start_distance_m - along,
+            },
+            opening_depth_m: match path {
+                CrackPath::IntoTooth => across,
+                CrackPath::IntoRim => self.depth_m,
+            },
             start_thickness_m: 2.0 * start_half_thickness,
             fillet_radius_m: profile.curvature_radius_at(start_distance_m),
         };
-        let mut checks: Vec<f64> = profile
-            .sections()
-            .map(|s| s.0)
-            .filter(|&x| x >= start_distance_m)
-            .collect();
-        checks.push(start_distance_m);
-        checks.push(cut.tip_distance_m.min(profile.length_m()));
-        for x in checks {
-            let ligament = cut.section_thickness(x, profile.half_thickness_at(x));
+        let ligaments: Vec<(f64, f64)> = match path {
+            CrackPath::IntoTooth => {
+                let mut checks: Vec<f64> = profile
+                    .sections()
+                    .map(|s| s.0)
+                    .filter(|&x| x >= start_distance_m)
+                    .collect();
+                checks.push(start_distance_m);
+                checks.push(cut.tip_distance_m.min(profile.length_m()));
+                checks
+                    .into_iter()
+                    .map(|x| (x, cut.section_thickness(x, profile.half_thickness_at(x))))
+                    .collect()
+            }
+            CrackPath::IntoRim => vec![(start_distance_m, cut.start_thickness_m - across)],
+        };
+        for (x, ligament) in ligaments {
             if ligament <= 0.0 {
                 return Err(StiffnessError::CrackThroughTooth {
                     depth_mm: self.depth_m * 1e3,
@@ -89,8 +141,9 @@ impl RootCrack {
 /// Where a crack limits the load-carrying section of a tooth, and the
 /// edge-crack geometry its opening compliance is computed from.
 ///
-/// With `h_q = h(x_c) − q sin ν` the offset of the crack tip from the
-/// centreline (`x_c` where the crack starts): if `h_q ≥ 0` each section at
+/// A crack into the tooth ([`CrackPath::IntoTooth`]): with `h_q = h(x_c) −
+/// q sin ν` the offset of the crack tip from the centreline (`x_c` where the
+/// crack starts), if `h_q ≥ 0` each section at
 /// `x ≥ x_c` keeps the uncracked half `h(x)` plus `min(h(x), h_q)` on the
 /// cracked side, the straight limit line parallel to the centreline of
 /// Tian (2004). If the crack passes the centreline (`h_q < 0`) the section
@@ -99,15 +152,27 @@ impl RootCrack {
 /// beyond the centreline, simplified to a straight limit line). Sections
 /// below the crack start are intact. Both branches meet at `h_q = 0` and
 /// shrink every section monotonically as `q` grows.
+///
+/// A crack into the rim ([`CrackPath::IntoRim`]) leaves every section above
+/// its start intact. Below its start it cuts off a sliver of the sections
+/// between the start and the root circle, at most `x_c tan ν` plus the
+/// fillet's flare there (about 0.2 mm of the 12.4 mm section over the
+/// lowest 0.19 mm of the `wind-testbench` ring tooth), which is left out.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct CrackCut {
+    /// Which way the crack runs from its start.
+    pub path: CrackPath,
     /// Distance of the crack start from the root circle along the centreline, m.
     pub start_distance_m: f64,
     /// Offset h_q of the limit line from the centreline, m (negative past it).
     pub limit_offset_m: f64,
-    /// Distance of the crack tip from the root circle along the centreline, m.
+    /// Distance of the crack tip from the root circle along the centreline, m
+    /// (below the start, and possibly below the root circle, for a crack into
+    /// the rim).
     pub tip_distance_m: f64,
-    /// Depth of the equivalent edge crack square to the centreline, `q sin ν`, m.
+    /// Depth of the equivalent edge crack: `q sin ν` square to the
+    /// centreline for a crack into the tooth, the whole length `q` for a
+    /// crack into the rim, m.
     pub opening_depth_m: f64,
     /// Tooth thickness `2 h(x_c)` at the crack start, the strip width of the
     /// edge-crack solution, m.
@@ -121,7 +186,7 @@ impl CrackCut {
     /// Effective thickness of the section at `distance_m` whose healthy
     /// half-thickness is `half_thickness_m`.
     pub fn section_thickness(&self, distance_m: f64, half_thickness_m: f64) -> f64 {
-        if distance_m < self.start_distance_m {
+        if self.path == CrackPath::IntoRim || distance_m < self.start_distance_m {
             2.0 * half_thickness_m
         } else if self.limit_offset_m >= 0.0 {
             half_thickness_m + half_thickness_m.min(self.limit_offset_m)
@@ -222,7 +287,7 @@ mod tests {
         // 6.06 mm of thickness at the root.
         let crack = RootCrack::new(7e-3, 60.0).unwrap();
         assert!(matches!(
-            crack.cut(&rectangular(), 0.0),
+            crack.cut(&rectangular(), 0.0, CrackPath::IntoTooth),
             Err(StiffnessError::CrackThroughTooth { .. })
         ));
     }
@@ -234,7 +299,7 @@ mod tests {
         for depth_mm in [0.5, 1.5, 3.0, 4.0, 5.0, 6.0] {
             let cut = RootCrack::new(depth_mm * 1e-3, 60.0)
                 .unwrap()
-                .cut(&profile, 0.0)
+                .cut(&profile, 0.0, CrackPath::IntoTooth)
                 .unwrap()
                 .unwrap();
             let t = cut.section_thickness(0.0, 3e-3);
@@ -243,5 +308,31 @@ mod tests {
             assert!((t - (6e-3 - depth_mm * 1e-3 * 60f64.to_radians().sin())).abs() < 1e-15);
             last = t;
         }
+    }
+
+    #[test]
+    fn crack_into_the_rim_leaves_the_sections_and_opens_over_its_length() {
+        // 6 mm thick rectangular tooth, crack 4 mm at 30° into the rim: no
+        // section is cut, the edge crack is the whole 4 mm, the tip lies
+        // q cos ν below the start; q sin ν reaching the 6 mm thickness is
+        // refused.
+        let profile = rectangular();
+        let crack = RootCrack::new(4e-3, 30.0).unwrap();
+        let cut = crack
+            .cut(&profile, 1e-3, CrackPath::IntoRim)
+            .unwrap()
+            .unwrap();
+        for x in [0.0, 1e-3, 2e-3, 5e-3] {
+            assert_eq!(cut.section_thickness(x, 3e-3), 6e-3);
+        }
+        assert_eq!(cut.opening_depth_m, 4e-3);
+        assert!((cut.tip_distance_m - (1e-3 - 4e-3 * 30f64.to_radians().cos())).abs() < 1e-15);
+        let through = RootCrack::new(12.5e-3, 30.0).unwrap();
+        assert!(matches!(
+            through.cut(&profile, 1e-3, CrackPath::IntoRim),
+            Err(StiffnessError::CrackThroughTooth { .. })
+        ));
+        assert_eq!(CrackPath::of(GearKind::Internal), CrackPath::IntoRim);
+        assert_eq!(CrackPath::of(GearKind::External), CrackPath::IntoTooth);
     }
 }

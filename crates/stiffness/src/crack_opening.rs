@@ -78,6 +78,7 @@ pub const NOTCH_WEIGHT_FUNCTION_STEPS: usize = 48;
 /// is the plain strip. Where the axial compression would outweigh the
 /// bending at the crack tip (`K_I < 0`) the crack is closed and adds
 /// nothing there. Composite Simpson with `intervals` steps over the depth.
+/// This is the opening of a crack into the tooth ([`crate::CrackPath`]).
 pub fn crack_opening_compliance(
     crack_depth_m: f64,
     strip_width_m: f64,
@@ -87,32 +88,113 @@ pub fn crack_opening_compliance(
     face_width_m: f64,
     intervals: usize,
 ) -> f64 {
-    if crack_depth_m <= 0.0 {
+    let w = strip_width_m;
+    let section = face_width_m * w;
+    let edge_stress = nominal_stress(load, w, face_width_m, 0.0);
+    let notch = notch.map(|n| (n, EdgeCrackWeightFunction::new(NOTCH_WEIGHT_FUNCTION_STEPS)));
+    let stress_intensity = |s: f64| {
+        let alpha = s / w;
+        let strip = (PI * s).sqrt() / section
+            * (6.0 * load.moment_arm_m * edge_crack_bending_factor(alpha) / w
+                + load.axial_per_n * edge_crack_tension_factor(alpha));
+        let notch_term = match &notch {
+            Some((notch, wf)) => edge_stress * wf.stress_intensity(|x| notch.excess_at(x), s),
+            None => 0.0,
+        };
+        strip + notch_term
+    };
+    energy_balance(
+        crack_depth_m,
+        stress_intensity,
+        youngs_modulus_pa,
+        face_width_m,
+        intervals,
+    )
+}
+
+/// Compliance added by an open crack of length `crack_length_m` running from
+/// the fillet into the root and rim ([`crate::CrackPath::IntoRim`]), along
+/// the mesh force, m/N: the same energy balance
+/// `ΔC = (2 b / E) ∫₀^q K_I(s)² ds`, with `K_I` of an edge crack in a
+/// half-plane under the stress the uncracked tooth carries across the crack
+/// path (Bueckner's superposition with the weight function of
+/// [`crate::edge_crack_stress_intensity`], Tada et al. 2000 part 8):
+///
+/// `σ(x) = [6 m (1 − 2x/W)/W + n]/(b W) + σ_0 e_notch(x)`,
+///
+/// the nominal beam stress of the section of width `W = strip_width_m` at
+/// the crack start, `x` below the cracked surface, plus the notch excess
+/// [`FilletNotch::excess_at`] (`σ_0` the nominal stress at the surface). The
+/// crack follows the fillet normal, so the distance along it is the depth
+/// below the surface; the rim behind the tooth root gives it no near back
+/// face, hence the half-plane rather than the strip. `K_I < 0` (closed)
+/// adds nothing: a contact low on a ring tooth, whose load line passes
+/// close to the crack start, barely bends the crack open (on the
+/// `wind-testbench` ring tooth a 4 mm crack adds 85–88 % to the tooth
+/// compliance for a contact near the tip, 24 % for one 4.0 mm from the root
+/// and 0.03 % for one 3.0 mm from it),
+/// where the reduced section of a crack into the tooth would still soften
+/// the tooth. Composite Simpson with `intervals` steps over the length.
+pub fn rim_crack_opening_compliance(
+    crack_length_m: f64,
+    strip_width_m: f64,
+    load: &SectionLoad,
+    notch: Option<&FilletNotch>,
+    youngs_modulus_pa: f64,
+    face_width_m: f64,
+    intervals: usize,
+) -> f64 {
+    let w = strip_width_m;
+    let edge_stress = nominal_stress(load, w, face_width_m, 0.0);
+    let wf = EdgeCrackWeightFunction::new(NOTCH_WEIGHT_FUNCTION_STEPS);
+    let stress = |x: f64| {
+        nominal_stress(load, w, face_width_m, x)
+            + edge_stress * notch.map_or(0.0, |n| n.excess_at(x))
+    };
+    energy_balance(
+        crack_length_m,
+        |s| wf.stress_intensity(stress, s),
+        youngs_modulus_pa,
+        face_width_m,
+        intervals,
+    )
+}
+
+/// Nominal beam stress per newton of mesh force at depth `depth_m` below the
+/// cracked surface of a section of width `w` and face width `b`:
+/// `[6 m (1 − 2x/w)/w + n]/(b w)`, Pa/N.
+fn nominal_stress(load: &SectionLoad, w: f64, b: f64, depth_m: f64) -> f64 {
+    (6.0 * load.moment_arm_m * (1.0 - 2.0 * depth_m / w) / w + load.axial_per_n) / (b * w)
+}
+
+/// Irwin–Kies energy balance `ΔC = (2 b / E) ∫₀^a max(K_I(s), 0)² ds` for
+/// the stress intensity `stress_intensity(s)` per newton (Pa·√m/N) of a
+/// crack of depth `s`, by composite Simpson with about `intervals` steps; 0
+/// for zero depth.
+fn energy_balance(
+    depth_m: f64,
+    stress_intensity: impl Fn(f64) -> f64,
+    youngs_modulus_pa: f64,
+    face_width_m: f64,
+    intervals: usize,
+) -> f64 {
+    if depth_m <= 0.0 {
         return 0.0;
     }
     let n = (intervals.max(2) + 1) & !1;
-    let step = crack_depth_m / n as f64;
-    let w = strip_width_m;
-    let edge_stress = 6.0 * load.moment_arm_m / w + load.axial_per_n;
-    let notch = notch.map(|n| (n, EdgeCrackWeightFunction::new(NOTCH_WEIGHT_FUNCTION_STEPS)));
-    let mut sum = 0.0;
-    for i in 0..=n {
-        let s = i as f64 * step;
-        let alpha = s / w;
-        let notch_term = match &notch {
-            Some((notch, wf)) if s > 0.0 => {
-                edge_stress * wf.stress_intensity(|x| notch.excess_at(x), s) / (PI * s).sqrt()
-            }
-            _ => 0.0,
-        };
-        let opening = (6.0 * load.moment_arm_m * edge_crack_bending_factor(alpha) / w
-            + load.axial_per_n * edge_crack_tension_factor(alpha)
-            + notch_term)
-            .max(0.0);
-        let weight = simpson_weight(i, n);
-        sum += weight * s * opening * opening;
-    }
-    2.0 * PI / (youngs_modulus_pa * face_width_m * w * w) * sum * step / 3.0
+    let step = depth_m / n as f64;
+    let sum: f64 = (0..=n)
+        .map(|i| {
+            let s = i as f64 * step;
+            let k = if s > 0.0 {
+                stress_intensity(s).max(0.0)
+            } else {
+                0.0
+            };
+            simpson_weight(i, n) * k * k
+        })
+        .sum();
+    2.0 * face_width_m / youngs_modulus_pa * sum * step / 3.0
 }
 
 #[cfg(test)]
@@ -122,11 +204,46 @@ mod tests {
     const E: f64 = 2.06e11;
     const B: f64 = 0.03;
     const W: f64 = 0.012;
+    /// A fillet notch like the `wind-testbench` ring tooth's.
+    const NOTCH: FilletNotch = FilletNotch {
+        stress_concentration: 3.3,
+        fillet_radius_m: 1.5e-3,
+    };
+    /// Root moment and axial compression per newton of a mesh force.
+    const BENDING_AND_COMPRESSION: SectionLoad = SectionLoad {
+        moment_arm_m: 4e-3,
+        axial_per_n: -0.35,
+    };
 
     fn bending(moment_arm_m: f64) -> SectionLoad {
         SectionLoad {
             moment_arm_m,
             axial_per_n: 0.0,
+        }
+    }
+
+    /// `π (1.1215 σ b a)² / (E b)`: the compliance an edge crack of depth
+    /// `a` adds to a half-plane under the uniform stress `σ` per newton
+    /// (`K_I = 1.1215 σ √(π a)`, Tada et al. 2000 p. 8.1, and the energy
+    /// balance `(2b/E) ∫₀^a K_I² ds`).
+    fn half_plane_edge_crack(sigma_per_n: f64, a: f64) -> f64 {
+        PI * (1.1215 * sigma_per_n * B * a).powi(2) / (E * B)
+    }
+
+    #[test]
+    fn rim_crack_under_uniform_stress_is_the_half_plane_edge_crack_at_any_depth() {
+        // Axial force only: uniform σ = n/(b W) across the path, whatever a/W.
+        let tension = SectionLoad {
+            moment_arm_m: 0.0,
+            axial_per_n: 1.0,
+        };
+        for a in [1e-4, 2e-3, 6e-3] {
+            let expected = half_plane_edge_crack(1.0 / (B * W), a);
+            let got = rim_crack_opening_compliance(a, W, &tension, None, E, B, 64);
+            assert!(
+                (got / expected - 1.0).abs() < 2e-3,
+                "a = {a}: {got} vs {expected}"
+            );
         }
     }
 
@@ -147,8 +264,8 @@ mod tests {
                 axial_per_n: 1.0,
             },
         ] {
-            let sigma_b = 6.0 * load.moment_arm_m / (W * W) + load.axial_per_n / W;
-            let expected = PI * (1.1215 * sigma_b * a).powi(2) / (E * B);
+            let sigma = (6.0 * load.moment_arm_m / W + load.axial_per_n) / (B * W);
+            let expected = half_plane_edge_crack(sigma, a);
             let got = crack_opening_compliance(a, W, &load, None, E, B, 64);
             assert!(
                 (got / expected - 1.0).abs() < 2e-3,
@@ -187,12 +304,9 @@ mod tests {
             fillet_radius_m: 1.5e-3,
         };
         let a = 1e-3 * notch.fillet_radius_m;
-        let load = SectionLoad {
-            moment_arm_m: 4e-3,
-            axial_per_n: -0.35,
-        };
-        let sigma_0 = 6.0 * load.moment_arm_m / (W * W) + load.axial_per_n / W;
-        let expected = PI * (1.1215 * 2.6 * sigma_0 * a).powi(2) / (E * B);
+        let load = BENDING_AND_COMPRESSION;
+        let sigma_0 = (6.0 * load.moment_arm_m / W + load.axial_per_n) / (B * W);
+        let expected = half_plane_edge_crack(2.6 * sigma_0, a);
         let got = crack_opening_compliance(a, W, &load, Some(&notch), E, B, 64);
         assert!((got / expected - 1.0).abs() < 3e-3, "{got} vs {expected}");
         // Deeper, the excess fades: the notch adds less than Y_S² − 1.
@@ -206,10 +320,7 @@ mod tests {
     fn notch_weight_function_steps_are_converged() {
         // Doubling the weight-function steps changes the notch K_I by < 0.01 %
         // from a hundredth to ten fillet radii.
-        let notch = FilletNotch {
-            stress_concentration: 3.3,
-            fillet_radius_m: 1.5e-3,
-        };
+        let notch = NOTCH;
         for depth_in_radii in [0.01, 0.3, 1.0, 3.0, 10.0] {
             let a = depth_in_radii * notch.fillet_radius_m;
             let excess = |x: f64| notch.excess_at(x);
@@ -240,10 +351,7 @@ mod tests {
 
     #[test]
     fn opening_grows_with_depth_and_converges_in_the_steps() {
-        let load = SectionLoad {
-            moment_arm_m: 4e-3,
-            axial_per_n: -0.35,
-        };
+        let load = BENDING_AND_COMPRESSION;
         let mut last = 0.0;
         for k in 1..=8 {
             let a = 0.1 * k as f64 * W;
@@ -253,6 +361,49 @@ mod tests {
             assert!((fine / coarse - 1.0).abs() < 1e-4, "a/W = {}", a / W);
             last = coarse;
         }
+    }
+
+    #[test]
+    fn shallow_rim_crack_matches_the_crack_into_the_tooth() {
+        // a ≪ W, with and without the notch: the half-plane under the beam
+        // stress and the strip of Tada et al. both tend to the edge crack
+        // under the surface stress, so the two openings agree; deeper, the
+        // strip's back face raises K and the two part.
+        let notch = NOTCH;
+        let load = BENDING_AND_COMPRESSION;
+        for notch in [None, Some(&notch)] {
+            let a = 0.005 * W;
+            let rim = rim_crack_opening_compliance(a, W, &load, notch, E, B, 64);
+            let tooth = crack_opening_compliance(a, W, &load, notch, E, B, 64);
+            assert!((rim / tooth - 1.0).abs() < 5e-3, "{rim} vs {tooth}");
+            let deep = 0.4 * W;
+            let rim = rim_crack_opening_compliance(deep, W, &load, notch, E, B, 200);
+            let tooth = crack_opening_compliance(deep, W, &load, notch, E, B, 200);
+            assert!(rim < tooth, "{rim} !< {tooth}");
+        }
+    }
+
+    #[test]
+    fn rim_crack_opening_grows_with_length_and_converges_in_the_steps() {
+        let notch = NOTCH;
+        let load = BENDING_AND_COMPRESSION;
+        let mut last = 0.0;
+        for k in 1..=8 {
+            let a = 0.1 * k as f64 * W;
+            let coarse = rim_crack_opening_compliance(a, W, &load, Some(&notch), E, B, 200);
+            let fine = rim_crack_opening_compliance(a, W, &load, Some(&notch), E, B, 400);
+            assert!(coarse > last, "a/W = {}: {coarse} !> {last}", a / W);
+            assert!((fine / coarse - 1.0).abs() < 1e-4, "a/W = {}", a / W);
+            last = coarse;
+        }
+        let compressed = SectionLoad {
+            moment_arm_m: 0.0,
+            axial_per_n: -1.0,
+        };
+        assert_eq!(
+            rim_crack_opening_compliance(2e-3, W, &compressed, None, E, B, 64),
+            0.0
+        );
     }
 
     #[test]

@@ -12,12 +12,15 @@
 //!   with the Parker & Lin phasing and the cracked tooth meeting each planet
 //!   at the right instants; [`TrainStiffnessModel::tables`] samples them on a
 //!   time grid into the [`TrainStiffness`] handed to the dynamics.
-//! * Cracks: [`RootCrack`] and [`FaceWidthCrack`] (section reduction of Tian
-//!   2004 / Chen & Shao 2011, plus the opening of the crack from fracture
-//!   mechanics, [`crack_opening_compliance`], loaded by the fillet notch
+//! * Cracks: [`RootCrack`] and [`FaceWidthCrack`], running into the tooth
+//!   on external teeth and into the root and rim on internal teeth
+//!   ([`CrackPath`]). Into the tooth: section reduction of Tian 2004 / Chen
+//!   & Shao 2011, plus the opening of the crack from fracture mechanics,
+//!   [`crack_opening_compliance`]; into the rim: the opening alone,
+//!   [`rim_crack_opening_compliance`]. Both are loaded by the fillet notch
 //!   stress [`FilletNotch`] through the edge-crack weight function
 //!   [`edge_crack_stress_intensity`]; depth varying across the face by
-//!   slices).
+//!   slices.
 //! * References: [`hertz_contact_stiffness`], [`FilletFoundation`] (Sainsot
 //!   et al. 2004) and ISO 6336-1 method B ([`iso_single_pair_stiffness`],
 //!   [`iso_mesh_stiffness_per_width`]).
@@ -48,10 +51,10 @@ mod train_table;
 mod weight_function;
 
 pub use cantilever::{ToothCompliance, ToothLoad, cantilever_compliance};
-pub use crack::{CrackCut, FaceWidthCrack, RootCrack};
+pub use crack::{CrackCut, CrackPath, FaceWidthCrack, RootCrack};
 pub use crack_opening::{
     NOTCH_WEIGHT_FUNCTION_STEPS, SectionLoad, crack_opening_compliance, edge_crack_bending_factor,
-    edge_crack_tension_factor,
+    edge_crack_tension_factor, rim_crack_opening_compliance,
 };
 pub use error::StiffnessError;
 pub use foundation::{FilletFoundation, sainsot_factors};

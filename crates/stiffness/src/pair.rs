@@ -3,7 +3,7 @@
 //! (Tian 2004 eq. 2.29; Sainsot et al. 2004 for k_f).
 
 use crate::cantilever::{ToothCompliance, cantilever_compliance};
-use crate::crack::{CrackCut, FaceWidthCrack};
+use crate::crack::{CrackCut, CrackPath, FaceWidthCrack};
 use crate::error::{StiffnessError, require_positive};
 use crate::hertz::hertz_contact_stiffness;
 use crate::line_of_action::LineOfAction;
@@ -123,9 +123,11 @@ impl ToothPair {
         };
         let slice_cuts = (0..crack.slice_depths_m.len())
             .map(|j| {
-                crack
-                    .slice(j)
-                    .cut(tooth.profile(), tooth.crack_start_distance_m())
+                crack.slice(j).cut(
+                    tooth.profile(),
+                    tooth.crack_start_distance_m(),
+                    CrackPath::of(tooth.kind()),
+                )
             })
             .collect::<Result<Vec<_>, _>>()?;
         Ok(Some(PreparedCrack { member, slice_cuts }))

@@ -32,7 +32,8 @@ fn stiffness_drops_monotonically_with_depth() {
     ] {
         let healthy = mean_mesh_stiffness(&model, None);
         let mut last = healthy;
-        // Up to past the tooth centreline (root half-thickness ≈ 6 mm, sin 45° · 10 mm ≈ 7 mm).
+        // Up to past the sun tooth's centreline (root half-thickness ≈ 6 mm,
+        // sin 45° · 10 mm ≈ 7 mm); the ring crack runs into the rim.
         for depth_mm in [0.25, 0.5, 1.0, 1.5, 2.5, 4.0, 6.0, 8.0, 10.0] {
             let crack = FaceWidthCrack::uniform(RootCrack::new(depth_mm * 1e-3, 45.0).unwrap());
             let k = mean_mesh_stiffness(&model, Some((member, &crack)));
@@ -48,9 +49,14 @@ fn stiffness_drops_monotonically_with_depth() {
 
 #[test]
 fn zero_depth_is_bit_identical_to_healthy() {
-    let (_, model) = common::external_pair(28, 36, 4.5e-3, 0.03);
-    let healthy = model.table(301, None).unwrap();
-    for member in [PairMember::Driver, PairMember::Driven] {
+    let (_, external) = common::external_pair(28, 36, 4.5e-3, 0.03);
+    let (_, internal) = common::internal_pair(36, 100, 4.5e-3, 0.03);
+    for (member, model) in [
+        (PairMember::Driver, &external),
+        (PairMember::Driven, &external),
+        (PairMember::Driven, &internal),
+    ] {
+        let healthy = model.table(301, None).unwrap();
         let zero = FaceWidthCrack::uniform(RootCrack::new(0.0, 45.0).unwrap());
         let cracked = model.table(301, Some((member, &zero))).unwrap();
         assert_eq!(healthy.values_n_per_m(), cracked.values_n_per_m());

@@ -144,6 +144,7 @@ fn shares_follow_the_pair_stiffness_and_a_cracked_ring_tooth_carries_less() {
     let cracked = LoadSharing::new(&dynamics).unwrap();
     let mut double_contacts = 0;
     let mut cracked_seen = 0;
+    let mut cracked_less = 0;
     let mut largest_drop: f64 = 0.0;
     for k in 0..400 {
         let t = k as f64 * 5e-5;
@@ -167,18 +168,27 @@ fn shares_follow_the_pair_stiffness_and_a_cracked_ring_tooth_carries_less() {
             let with_crack = cracked.shares(0, t, &contacts);
             for (h, c) in shares.iter().zip(&with_crack) {
                 // FE tooth index 2 is ring tooth 3
+                // (a contact low on the ring tooth barely bends the crack
+                // open, and a closed crack takes the load as the healthy
+                // tooth does, so the share may stay the same there)
                 if c.contact.tooth == 2 {
                     cracked_seen += 1;
-                    assert!(c.share < h.share, "{} vs {}", c.share, h.share);
+                    assert!(c.share <= h.share + 1e-12, "{} vs {}", c.share, h.share);
+                    if c.share < h.share - 1e-3 {
+                        cracked_less += 1;
+                    }
                     largest_drop = largest_drop.max(h.share - c.share);
                 }
             }
         }
     }
-    eprintln!("largest share drop of the cracked tooth: {largest_drop:.4}");
+    eprintln!(
+        "largest share drop of the cracked tooth: {largest_drop:.4}; \
+         {cracked_less} of its {cracked_seen} double contacts carry less by > 1e-3"
+    );
     assert!(
-        double_contacts > 50 && cracked_seen > 10,
-        "{double_contacts} {cracked_seen}"
+        double_contacts > 50 && cracked_seen > 10 && 2 * cracked_less > cracked_seen,
+        "{double_contacts} {cracked_seen} {cracked_less}"
     );
     assert!(largest_drop > 0.005, "{largest_drop}");
 }

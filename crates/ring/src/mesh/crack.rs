@@ -11,7 +11,7 @@
 //! 40°–90° with the centreline, and a crack leaning towards the tip enters
 //! the material only where ν exceeds that angle (for ν = 45° only as a 5°
 //! sliver at the top of the lower fillet); the potential-energy model of the
-//! stiffness crate only uses the section cut q·sin ν, which is the same.
+//! stiffness crate runs its ring crack the same way (`CrackPath::IntoRim`).
 //!
 //! Mesh: the crack mouth is made a node of the cracked sector's lower-fillet
 //! contour; node row b of every radial grid line of the sector's rim block

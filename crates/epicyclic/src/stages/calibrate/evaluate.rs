@@ -25,7 +25,7 @@ use crate::sensor_signal::{
 };
 use epicyclic_diagnosis::calibration::{Calibration, CalibrationCase};
 use epicyclic_diagnosis::detectability::{balanced_accuracy_bound, matched_filter_deflection};
-use epicyclic_diagnosis::{Condition, ConfusionMatrix};
+use epicyclic_diagnosis::{Condition, ConfusionMatrix, DecisionThresholds, HealthyBaseline};
 use rand::{Rng, SeedableRng};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -121,6 +121,11 @@ pub struct EvaluationReport {
     pub accuracy_bound: f64,
     /// Sun cracks called ring cracks and the reverse, deeper half.
     pub deep_sun_ring_confusions: usize,
+    /// Healthy baseline of the calibration the runs were judged by, so that
+    /// a stored study can be checked against the calibration it is for.
+    pub calibration_baseline: HealthyBaseline,
+    /// Decision thresholds of that calibration.
+    pub calibration_thresholds: DecisionThresholds,
 }
 
 impl EvaluationReport {
@@ -321,6 +326,8 @@ pub fn evaluate(
         accuracy: confusion.accuracy().unwrap_or(0.0),
         accuracy_bound,
         deep_sun_ring_confusions: deep_confusion.sun_ring_confusions(),
+        calibration_baseline: calibration.baseline,
+        calibration_thresholds: calibration.thresholds,
         runs,
         confusion,
         deep_confusion,

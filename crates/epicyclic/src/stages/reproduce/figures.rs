@@ -141,13 +141,23 @@ fn stiffness_section(s: &Saver, sims: &Simulations) -> Result<ReportSection, Rep
             .map(|r| rows(r.cracked.as_ref().map_or(&r.healthy, |c| &c.1)))
             .collect();
         let t = stiffness_times(&runs[1].healthy);
-        let (planet, sample) = (0..healthy_rows.len())
-            .map(|p| (p, largest_difference(&healthy_rows[p], &cracked[1][p])))
-            .max_by(|a, b| {
-                let d = |(p, k): (usize, usize)| healthy_rows[p][k] - cracked[1][p][k];
-                d(*a).total_cmp(&d(*b))
+        let drops_at: Vec<(usize, usize, f64)> = (0..healthy_rows.len())
+            .map(|p| {
+                let k = largest_difference(&healthy_rows[p], &cracked[1][p]);
+                (p, k, healthy_rows[p][k] - cracked[1][p][k])
             })
-            .unwrap_or((0, 0));
+            .collect();
+        // Every planet meets the cracked tooth alike: the first planet whose
+        // drop equals the largest up to round-off, so that the choice does
+        // not depend on the last digit.
+        let top = drops_at
+            .iter()
+            .map(|d| d.2)
+            .fold(f64::NEG_INFINITY, f64::max);
+        let (planet, sample) = drops_at
+            .iter()
+            .find(|d| d.2 >= top - 1e-9 * top.abs())
+            .map_or((0, 0), |d| (d.0, d.1));
         let centre = t.get(sample).copied().unwrap_or(0.0);
         let (from, to) = (centre - 2.5 * mesh_period, centre + 2.5 * mesh_period);
         let labels = depth_labels();
