@@ -43,8 +43,8 @@ impl CrackPath {
 
 /// A straight crack of depth `q` starting on the root fillet of the loaded
 /// flank (at the tooth's critical section, see `ToothGeometry`) and running
-/// into the tooth at angle `ν` to the tooth centreline (ν = 90° is a crack
-/// square to the centreline).
+/// at angle `ν` to the tooth centreline (ν = 90° is a crack square to the
+/// centreline), into the tooth or into the rim ([`CrackPath`]).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct RootCrack {
     /// Crack depth q along the crack path, m (0 = healthy).
