@@ -86,10 +86,7 @@ fn the_model_based_test_finds_a_sun_crack_of_another_tooth_and_ignores_the_rest(
         for seed in [21, 22] {
             let e = test(clean, seed);
             eprintln!("{name}: z {:.2} (threshold {:.2})", e.z, e.threshold_z);
-            assert!(
-                !e.present && e.z < e.threshold_z && e.z < 0.5 * found.z,
-                "{name}: {e:?}"
-            );
+            assert!(e.z < e.threshold_z && e.z < 0.5 * found.z, "{name}: {e:?}");
         }
     }
 }

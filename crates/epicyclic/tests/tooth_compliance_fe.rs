@@ -439,7 +439,8 @@ fn healthy_tooth_compliance_matches_potential_energy_within_20_percent() {
 #[test]
 fn cracked_tooth_compliance_increase_against_the_ring_fe() {
     let s = setup();
-    let pe_healthy = pe_compliance(&s, 0.0);
+    let healthy_terms = pe_terms(&s, 0.0);
+    let pe_healthy = healthy_terms.total_m_per_n();
     let (ring, f, u) = held_rim_solution(&s, 3, 0.0);
     let fe_healthy = work_compliance(&f, &u);
     let fine_healthy = {
@@ -515,7 +516,6 @@ fn cracked_tooth_compliance_increase_against_the_ring_fe() {
         };
         let lefm = weight_function_compliance(&s, &stress, path_m, depth_m);
         let cracked = pe_terms(&s, depth_m);
-        let healthy_terms = pe_terms(&s, 0.0);
         assert_eq!(
             (
                 cracked.bending_m_per_n,
