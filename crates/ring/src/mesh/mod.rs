@@ -124,12 +124,54 @@ impl Mesh {
 
     /// All refined candidate boundary points within `tie_m` of the nearest one,
     /// nearest first (a point on a node shared by two edges gives both).
+    ///
+    /// Only edges that can be among the four best candidates are sampled: an
+    /// edge's three nodes lie on it (its samples at r = −1, 0, 1), so the
+    /// fourth-smallest nearest-node distance over all edges bounds the fourth
+    /// best sampled distance from above; a quadratic edge lies inside the
+    /// triangle of its Bézier control points (the end nodes and
+    /// 2·mid − (start + end)/2), so the distance to that triangle's bounding
+    /// box bounds its samples from below. Edges whose lower bound exceeds the
+    /// upper one cannot be chosen and are skipped, which leaves the result
+    /// exactly that of sampling every edge.
     pub fn nearest_boundary_points(&self, query: [f64; 2], tie_m: f64) -> Vec<BoundaryPoint> {
         let dist2 = |p: [f64; 2]| (p[0] - query[0]).powi(2) + (p[1] - query[1]).powi(2);
+        let nodes_of = |edge: &BoundaryEdge| self.edge_nodes(edge).map(|n| self.nodes[n]);
+        let mut nearest_node: Vec<f64> = self
+            .boundary_edges
+            .iter()
+            .map(|edge| {
+                nodes_of(edge)
+                    .into_iter()
+                    .map(dist2)
+                    .fold(f64::INFINITY, f64::min)
+            })
+            .collect();
+        let upper = if nearest_node.len() > 4 {
+            *nearest_node
+                .select_nth_unstable_by(3, |a, b| a.total_cmp(b))
+                .1
+        } else {
+            f64::INFINITY
+        };
+        let below_upper = |edge: &BoundaryEdge| {
+            let [a, m, b] = nodes_of(edge);
+            let control = [
+                2.0 * m[0] - 0.5 * (a[0] + b[0]),
+                2.0 * m[1] - 0.5 * (a[1] + b[1]),
+            ];
+            let gap = |axis: usize| {
+                let low = a[axis].min(b[axis]).min(control[axis]);
+                let high = a[axis].max(b[axis]).max(control[axis]);
+                (low - query[axis]).max(query[axis] - high).max(0.0)
+            };
+            gap(0).powi(2) + gap(1).powi(2) <= upper
+        };
         let mut candidates: Vec<(usize, f64, f64)> = self
             .boundary_edges
             .iter()
             .enumerate()
+            .filter(|(_, edge)| below_upper(edge))
             .map(|(i, edge)| {
                 (0..=8)
                     .map(|k| {

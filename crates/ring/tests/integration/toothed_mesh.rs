@@ -212,3 +212,37 @@ fn each_fillet_borders_the_root_space_root_space_of_names() {
         }
     }
 }
+
+/// The nearest boundary point (which skips edges that cannot be nearest)
+/// is at least as near as the best of 201 samples along every boundary
+/// edge of the toothed ring, for points inside, on and outside the ring at
+/// angles spread over all teeth: pruning never drops the nearest edge.
+#[test]
+fn the_nearest_boundary_point_is_never_farther_than_a_scan_of_every_edge() {
+    let ring = spec(None).mesh().unwrap();
+    let mesh = &ring.mesh;
+    let inner = ring.gear.tip_radius_m();
+    let outer = ring.outer_radius_m;
+    for k in 0..24 {
+        let angle = 2.0 * PI * (k as f64 * 0.618_034).fract();
+        let radius = inner - 2e-3 + (outer - inner + 4e-3) * ((k as f64 * 0.414_214).fract());
+        let query = [radius * angle.cos(), radius * angle.sin()];
+        let found = mesh.nearest_boundary_point(query).unwrap();
+        let scanned = mesh
+            .boundary_edges
+            .iter()
+            .flat_map(|edge| {
+                (0..=200).map(move |s| {
+                    let (p, _) = mesh.edge_point(edge, -1.0 + 0.01 * s as f64);
+                    (p[0] - query[0]).hypot(p[1] - query[1])
+                })
+            })
+            .fold(f64::INFINITY, f64::min);
+        assert!(
+            found.distance_m <= scanned + 1e-12,
+            "query {k}: {} m against {} m",
+            found.distance_m,
+            scanned
+        );
+    }
+}
