@@ -111,9 +111,17 @@ impl HealthyBaseline {
         Ok(baseline)
     }
 
-    /// Checks that the means are finite and the RMS, peak-to-peak and LZ
-    /// positive.
+    /// Checks that the means are finite, the mean strain a normal non-zero
+    /// number (the mean ratio divides by it) and the RMS, peak-to-peak and
+    /// LZ positive.
     pub fn validate(&self) -> Result<(), DiagnosisError> {
+        if !(self.mean.is_finite() && self.mean.abs() >= f64::MIN_POSITIVE) {
+            return Err(DiagnosisError::out_of_range(
+                "baseline.mean",
+                self.mean,
+                "a finite value other than 0 (the mean ratio of a signal divides by it)",
+            ));
+        }
         for (field, value) in [
             ("baseline.rms", self.rms),
             ("baseline.peak_to_peak", self.peak_to_peak),

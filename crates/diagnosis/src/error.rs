@@ -45,7 +45,8 @@ pub enum DiagnosisError {
         /// What needs that length.
         reason: String,
     },
-    /// A calibration made for a different gearbox, sensor or sampling rate.
+    /// A calibration made for a different gearbox (tooth numbers, planets,
+    /// module).
     #[error(
         "calibration is for another gearbox: {field} is {calibration} in the calibration but {actual} here; recalibrate for this gearbox or pass the calibration made for it"
     )]
@@ -56,6 +57,30 @@ pub enum DiagnosisError {
         calibration: String,
         /// Its value for the gearbox being diagnosed.
         actual: String,
+    },
+    /// A calibration made for the same gearbox but another sensor (quantity
+    /// or position).
+    #[error(
+        "calibration is for another sensor: {field} is '{calibration}' in the calibration but '{actual}' here; use the sensor the calibration was made for (diagnose: --gauge-tooth) or recalibrate for this one"
+    )]
+    SensorMismatch {
+        /// The field that differs.
+        field: String,
+        /// Its value in the calibration.
+        calibration: String,
+        /// Its value for the signal being diagnosed.
+        actual: String,
+    },
+    /// A signal at another sampling rate than the calibration's (the
+    /// Lempel–Ziv index depends on it).
+    #[error(
+        "signal is sampled at {actual_hz} Hz but the calibration at {calibration_hz} Hz: resample the signal to {calibration_hz} Hz (epicyclic diagnose does it, band-limited)"
+    )]
+    SamplingRateMismatch {
+        /// The calibration's rate, Hz.
+        calibration_hz: f64,
+        /// The signal's rate, Hz.
+        actual_hz: f64,
     },
     /// An operating speed outside the range a calibration covers.
     #[error(

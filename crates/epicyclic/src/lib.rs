@@ -40,6 +40,7 @@ pub mod error;
 pub mod info;
 pub mod model;
 pub mod pipeline;
+pub mod run_folder;
 pub mod sensor;
 pub mod signal_analysis;
 

@@ -2,7 +2,7 @@
 //! index for the normal, shallow-crack and deep-crack states), drawn through
 //! the crate's [`Figure`] trait so they get the embedded font and PNG + SVG.
 
-use epicyclic_report::plot::{FONT_FAMILY, Figure};
+use epicyclic_report::plot::{FONT_FAMILY, Figure, TickLabels};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -53,6 +53,7 @@ impl Figure for BarChart {
             .build_cartesian_2d(-0.5..(count as f64 - 0.5), y0..y1)
             .map_err(|e| e.to_string())?;
         let labels: Vec<String> = self.bars.iter().map(|b| b.0.clone()).collect();
+        let y_ticks = TickLabels::new((y0, y1), false);
         chart
             .configure_mesh()
             .disable_x_mesh()
@@ -65,6 +66,8 @@ impl Figure for BarChart {
                 labels.get(nearest as usize).cloned().unwrap_or_default()
             })
             .y_desc(&self.y_label)
+            .y_labels(y_ticks.count)
+            .y_label_formatter(&|y: &f64| y_ticks.format(*y))
             .label_style((FONT_FAMILY, 16))
             .axis_desc_style((FONT_FAMILY, 18))
             .light_line_style(RGBColor(235, 235, 235))

@@ -188,6 +188,7 @@ fn stiffness_section(s: &Saver, sims: &Simulations) -> Result<ReportSection, Rep
                 x_label: "time (s)".into(),
                 y_label: "mesh stiffness (10⁸ N/m)".into(),
                 series,
+                reference_series: Some(0),
                 ..LineChart::default()
             },
             format!(
@@ -275,6 +276,7 @@ fn force_section(
             x_label: "time (s)".into(),
             y_label: "mesh force (N)".into(),
             series: series_in(centre - 6.0 * mesh_period, centre + 6.0 * mesh_period),
+            reference_series: Some(0),
             ..LineChart::default()
         },
         format!(
@@ -298,6 +300,7 @@ fn force_section(
             x_label: "frequency (Hz)".into(),
             y_label: "amplitude (N)".into(),
             series: spectrum_series(4.5 * f.mesh),
+            reference_series: Some(0),
             markers: (1..=4).map(|k| marker(k as f64 * f.mesh, format!("{k} f_m"))).collect(),
             x_range: Some((0.0, 4.5 * f.mesh)),
             ..LineChart::default()
@@ -318,6 +321,7 @@ fn force_section(
             x_label: "frequency (Hz)".into(),
             y_label: "amplitude (N)".into(),
             series: spectrum_series(5.0 * f_gs),
+            reference_series: Some(0),
             markers: (1..=4)
                 .map(|k| marker(k as f64 * f_gs, if k == 1 { "f_gs".into() } else { format!("{k}f_gs") }))
                 .collect(),
@@ -363,9 +367,29 @@ fn strain_chart(
         title: title.to_string(),
         x_label: "time (s)".into(),
         y_label: "root strain (µε)".into(),
+        reference_series: (series.len() > 1).then_some(0),
         series,
         ..LineChart::default()
     })
+}
+
+/// The change of the sensor strain by each crack: per (label, time,
+/// strain) case, its strain minus the `normal` one (the companion of Fig. 14).
+fn strain_change_chart(normal: &[f64], cases: Vec<(String, Vec<f64>, Vec<f64>)>) -> LineChart {
+    LineChart {
+        title: format!("Change of the root strain at ring tooth {SENSOR_TOOTH} by the sun crack"),
+        x_label: "time (s)".into(),
+        y_label: "strain change (µε)".into(),
+        series: cases
+            .into_iter()
+            .map(|(label, time, strain)| Series {
+                label: format!("{label} − normal"),
+                x: time,
+                y: strain.iter().zip(normal).map(|(a, b)| a - b).collect(),
+            })
+            .collect(),
+        ..LineChart::default()
+    }
 }
 
 /// Strain of the studied teeth at the instant the crack changes it most.
@@ -407,6 +431,7 @@ fn teeth_chart(title: &str, cases: [&StrainCase; 3]) -> (LineChart, f64) {
             x_label: "ring tooth".into(),
             y_label: "root strain (µε)".into(),
             series,
+            reference_series: Some(0),
             ..LineChart::default()
         },
         time,
@@ -510,29 +535,20 @@ fn strain_sections(
             significant(m.sun_crack_tensile_ratio, 4)
         ),
     )?;
+    let changes = [sun_shallow, sun_deep]
+        .iter()
+        .zip(&labels[1..])
+        .map(|(case, label)| {
+            Ok((
+                label.clone(),
+                case.strain.time_s.clone(),
+                sensor_microstrain(case)?,
+            ))
+        })
+        .collect::<Result<Vec<_>, ReproduceError>>()?;
     let fig14b = s.save(
         "fig14_root_strain_change_sun_crack",
-        &LineChart {
-            title: format!("Change of the root strain at ring tooth {SENSOR_TOOTH} by the sun crack"),
-            x_label: "time (s)".into(),
-            y_label: "strain change (µε)".into(),
-            series: [sun_shallow, sun_deep]
-                .iter()
-                .zip(&labels[1..])
-                .map(|(case, label)| {
-                    Ok(Series {
-                        label: format!("{label} − normal"),
-                        x: case.strain.time_s.clone(),
-                        y: sensor_microstrain(case)?
-                            .iter()
-                            .zip(&e0)
-                            .map(|(a, b)| a - b)
-                            .collect(),
-                    })
-                })
-                .collect::<Result<Vec<_>, ReproduceError>>()?,
-            ..LineChart::default()
-        },
+        &strain_change_chart(&e0, changes),
         "Paper Figs. 14–15: the crack shows in the root strain only while the cracked sun tooth meshes with the planet passing the sensor. Ours: the cracked strain minus the normal one at the sensor.".to_string(),
     )?;
     let (chart16, t16) = teeth_chart(
@@ -665,6 +681,7 @@ fn envelope_chart(title: &str, envelope: &BandEnvelopeSpectrum, sims: &Simulatio
         markers,
         x_range: Some((0.0, range)),
         y_range: Some((floor_db, 5.0)),
+        ..LineChart::default()
     }
 }
 
@@ -788,4 +805,115 @@ pub fn draw_all(
         envelope,
         index_section(&s, analysis)?,
     ])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    type Box = (f64, f64, f64, f64);
+
+    fn number(tag: &str, name: &str) -> f64 {
+        let key = format!(" {name}=\"");
+        let start = tag.find(&key).unwrap() + key.len();
+        tag[start..start + tag[start..].find('"').unwrap()]
+            .parse()
+            .unwrap()
+    }
+
+    fn tags<'a>(svg: &'a str, name: &str) -> Vec<&'a str> {
+        svg.match_indices(&format!("<{name} "))
+            .map(|(at, _)| &svg[at..at + svg[at..].find('>').unwrap()])
+            .collect()
+    }
+
+    fn inside(p: (f64, f64), b: Box, slack: f64) -> bool {
+        p.0 >= b.0 - slack && p.0 <= b.2 + slack && p.1 >= b.1 - slack && p.1 <= b.3 + slack
+    }
+
+    /// The plotting frame (left, top, right, bottom) from the light grid
+    /// lines that span it.
+    fn frame(svg: &str) -> Box {
+        tags(svg, "line")
+            .into_iter()
+            .filter(|tag| tag.contains("stroke=\"#EBEBEB\""))
+            .fold(
+                (
+                    f64::INFINITY,
+                    f64::INFINITY,
+                    f64::NEG_INFINITY,
+                    f64::NEG_INFINITY,
+                ),
+                |f, tag| {
+                    let (x1, y1) = (number(tag, "x1"), number(tag, "y1"));
+                    let (x2, y2) = (number(tag, "x2"), number(tag, "y2"));
+                    (
+                        f.0.min(x1.min(x2)),
+                        f.1.min(y1.min(y2)),
+                        f.2.max(x1.max(x2)),
+                        f.3.max(y1.max(y2)),
+                    )
+                },
+            )
+    }
+
+    /// The legend box: the white rectangle around the text `label`.
+    fn legend_box(svg: &str, label: &str) -> Box {
+        let at = svg.find(&format!("\n{label}\n")).unwrap();
+        let tag = tags(&svg[..at], "text").pop().unwrap();
+        let anchor = (number(tag, "x") + 1.0, number(tag, "y") + 1.0);
+        tags(svg, "rect")
+            .into_iter()
+            .filter(|tag| tag.contains("fill=\"#FFFFFF\""))
+            .map(|tag| {
+                let (x, y) = (number(tag, "x"), number(tag, "y"));
+                (x, y, x + number(tag, "width"), y + number(tag, "height"))
+            })
+            .find(|b| b.2 - b.0 < 900.0 && inside(anchor, *b, 0.0))
+            .unwrap()
+    }
+
+    #[test]
+    fn fig14_strain_change_stays_inside_its_frame() {
+        let samples = 26880;
+        let time: Vec<f64> = (0..samples).map(|k| k as f64 * 1.144e-4).collect();
+        let normal: Vec<f64> = time.iter().map(|t| 20.0 * (55.0 * t).sin()).collect();
+        // Sample-to-sample spikes where the cracked tooth meshes, noise elsewhere.
+        let cracked = |depth: f64| -> Vec<f64> {
+            normal
+                .iter()
+                .enumerate()
+                .map(|(k, n)| {
+                    let jitter = if k % 2 == 0 { 1.0 } else { -1.0 };
+                    let spike = if k % 1123 < 4 { 4.0 * depth } else { 0.1 };
+                    n + jitter * spike * (1.0 + (k % 7) as f64 / 7.0)
+                })
+                .collect()
+        };
+        let chart = strain_change_chart(
+            &normal,
+            vec![
+                ("shallow crack 2 mm".into(), time.clone(), cracked(0.5)),
+                ("deep crack 4 mm".into(), time, cracked(1.0)),
+            ],
+        );
+        let folder = tempfile::tempdir().unwrap();
+        let dir = OutputDir::create(folder.path().join("report")).unwrap();
+        save_figure(&dir, "fig14", &chart).unwrap();
+        let svg = std::fs::read_to_string(dir.file("fig14.svg").unwrap()).unwrap();
+        let png = image::open(dir.file("fig14.png").unwrap())
+            .unwrap()
+            .to_rgb8();
+        let plot = frame(&svg);
+        assert!(plot.0 < plot.2 && plot.1 < plot.3);
+        // The legend's line samples are the curves' colours too.
+        let legend = legend_box(&svg, "deep crack 4 mm − normal");
+        let strays = png
+            .enumerate_pixels()
+            .filter(|(_, _, p)| p.0 == [31, 119, 180] || p.0 == [214, 39, 40])
+            .map(|(x, y, _)| (f64::from(x), f64::from(y)))
+            .filter(|&p| !inside(p, plot, 1.0) && !inside(p, legend, 0.0))
+            .count();
+        assert_eq!(strays, 0, "pixels of the curves outside the frame");
+    }
 }

@@ -4,23 +4,31 @@
 //! index-versus-depth curve with the signal placed on it).
 
 use crate::error::Error;
-use crate::output::OutputDir;
-use crate::plot::{Heatmap, HighlightedCells, LineChart, Series, VerticalMarker, save_figure};
+use crate::output::{ArrayInfo, OutputDir};
+use crate::plot::{
+    Heatmap, HighlightedCells, LineChart, PointMarker, Series, VerticalMarker, number_label,
+    save_figure, with_operating_point,
+};
+use crate::signal::write_kurtogram_arrays;
 use epicyclic::diagnosis::DiagnoseSummary;
 use epicyclic_diagnosis::calibration::{CalibratedDiagnosis, Calibration, IndexCurve};
 use epicyclic_diagnosis::{Condition, LineKind};
 use std::path::{Path, PathBuf};
 
-fn kurtogram_figure(result: &CalibratedDiagnosis) -> Heatmap {
+fn kurtogram_figure(result: &CalibratedDiagnosis, speed_rpm: Option<f64>) -> Heatmap {
     let f = &result.diagnosis.figures;
     let k = &result.diagnosis.evidence.analysis.kurtogram;
     let fs = result.diagnosis.evidence.analysis.sampling_rate_hz;
     let band_columns =
         ((k.bandwidth_hz / (0.5 * fs)) * f.kurtogram_columns as f64).round() as usize;
     Heatmap {
-        title: format!(
-            "Fast kurtogram: Kmax = {:.2} at fc = {:.1} Hz, bw = {:.1} Hz (bands >= {:.1} Hz)",
-            k.kmax, k.center_frequency_hz, k.bandwidth_hz, k.min_bandwidth_hz
+        title: with_operating_point(
+            &format!(
+                "Fast kurtogram: Kmax = {:.2} at fc = {:.1} Hz, bw = {:.1} Hz (bands >= {:.1} Hz)",
+                k.kmax, k.center_frequency_hz, k.bandwidth_hz, k.min_bandwidth_hz
+            ),
+            speed_rpm,
+            None,
         ),
         x_label: "frequency (Hz)".into(),
         y_label: "level k".into(),
@@ -29,7 +37,7 @@ fn kurtogram_figure(result: &CalibratedDiagnosis) -> Heatmap {
         row_labels: f
             .kurtogram_levels
             .iter()
-            .map(|l| format!("{l:.1}"))
+            .map(|&l| number_label(l, 1))
             .collect(),
         columns: f.kurtogram_columns,
         values: f.kurtogram_matrix.clone(),
@@ -42,7 +50,7 @@ fn kurtogram_figure(result: &CalibratedDiagnosis) -> Heatmap {
     }
 }
 
-fn envelope_figure(result: &CalibratedDiagnosis) -> LineChart {
+fn envelope_figure(result: &CalibratedDiagnosis, speed_rpm: Option<f64>) -> LineChart {
     let f = &result.diagnosis.figures;
     let a = &result.diagnosis.evidence.analysis;
     let top_hz = (a.sun_fault_hz * 5.0).max(2.5 * a.planet_pass_hz);
@@ -61,9 +69,13 @@ fn envelope_figure(result: &CalibratedDiagnosis) -> LineChart {
         })
         .collect();
     LineChart {
-        title: format!(
-            "Squared-envelope spectrum of the {:.0} Hz band at {:.0} Hz (sun-fault lines {:.1} dB)",
-            a.kurtogram.bandwidth_hz, a.kurtogram.center_frequency_hz, a.sun_lines.statistic_db
+        title: with_operating_point(
+            &format!(
+                "Squared-envelope spectrum of the {:.0} Hz band at {:.0} Hz (sun-fault lines {:.1} dB)",
+                a.kurtogram.bandwidth_hz, a.kurtogram.center_frequency_hz, a.sun_lines.statistic_db
+            ),
+            speed_rpm,
+            None,
         ),
         x_label: "frequency (Hz)".into(),
         y_label: "magnitude (unit-variance signal)".into(),
@@ -99,7 +111,11 @@ fn curve_series(curve: &IndexCurve) -> Vec<Series> {
     ]
 }
 
-fn curve_figure(result: &CalibratedDiagnosis, calibration: &Calibration) -> LineChart {
+fn curve_figure(
+    result: &CalibratedDiagnosis,
+    calibration: &Calibration,
+    speed_rpm: Option<f64>,
+) -> LineChart {
     let e = &result.diagnosis.evidence;
     let (curve, value, name) = match (&calibration.sun_lempel_ziv, result.verdict) {
         (Some(curve), Condition::SunCrack | Condition::Healthy) => {
@@ -111,22 +127,44 @@ fn curve_figure(result: &CalibratedDiagnosis, calibration: &Calibration) -> Line
             e.thresholds.ring_index.ratio_name(),
         ),
     };
-    let mut series = curve_series(curve);
-    let depth_mm = result.depth_m * 1e3;
-    series.push(Series {
-        label: format!("this signal ({value:.4})"),
-        x: vec![depth_mm, depth_mm],
-        y: vec![value, value],
-    });
+    curve_chart(
+        curve,
+        name,
+        value,
+        result.depth_m * 1e3,
+        result.depth_interval_m.map(|d| d * 1e3),
+        speed_rpm,
+    )
+}
+
+/// The index-versus-depth figure of the index `name`: the calibration
+/// `curve` with the signal's `value` marked at its estimated depth
+/// `depth_mm` (interval `interval_mm`).
+fn curve_chart(
+    curve: &IndexCurve,
+    name: &str,
+    value: f64,
+    depth_mm: f64,
+    interval_mm: [f64; 2],
+    speed_rpm: Option<f64>,
+) -> LineChart {
     LineChart {
-        title: format!(
-            "{name} vs crack depth: this signal at {depth_mm:.2} mm ({:.2}–{:.2} mm)",
-            result.depth_interval_m[0] * 1e3,
-            result.depth_interval_m[1] * 1e3
+        title: with_operating_point(
+            &format!(
+                "{name} vs crack depth: this signal at {depth_mm:.2} mm ({:.2}–{:.2} mm)",
+                interval_mm[0], interval_mm[1]
+            ),
+            speed_rpm,
+            None,
         ),
         x_label: "crack depth (mm)".into(),
         y_label: name.into(),
-        series,
+        series: curve_series(curve),
+        points: vec![PointMarker {
+            x: depth_mm,
+            y: value,
+            label: format!("this signal ({value:.4})"),
+        }],
         markers: vec![VerticalMarker {
             x: depth_mm,
             label: "estimate".into(),
@@ -136,7 +174,8 @@ fn curve_figure(result: &CalibratedDiagnosis, calibration: &Calibration) -> Line
 }
 
 /// Writes the run folder of a diagnosis into `out`: `envelope_spectrum.npy`,
-/// `envelope_frequencies_hz.npy`, `kurtogram.npy`, the figures
+/// `envelope_frequencies_hz.npy`, `kurtogram.npy` with its axes
+/// `kurtogram_levels.npy` and `kurtogram_frequencies_hz.npy`, the figures
 /// `kurtogram`, `envelope_spectrum`, `index_vs_depth` and `summary.json`.
 pub fn write_diagnosis(
     out: &Path,
@@ -147,23 +186,100 @@ pub fn write_diagnosis(
     let mut dir = OutputDir::create(out)?;
     let f = &result.diagnosis.figures;
     dir.write_array(
-        "envelope_frequencies_hz",
+        ArrayInfo::new(
+            "envelope_frequencies_hz",
+            "Hz",
+            "frequency of each line of envelope_spectrum",
+        )
+        .dimensions(&["frequency"]),
         &[f.envelope_frequencies_hz.len()],
         &f.envelope_frequencies_hz,
     )?;
     dir.write_array(
-        "envelope_spectrum",
+        ArrayInfo::new(
+            "envelope_spectrum",
+            "1",
+            "one-sided squared-envelope spectrum of the kurtogram's band, \
+             of the record scaled to unit standard deviation",
+        )
+        .dimensions(&["frequency"]),
         &[f.envelope_spectrum.len()],
         &f.envelope_spectrum,
     )?;
-    dir.write_array(
-        "kurtogram",
-        &[f.kurtogram_rows, f.kurtogram_columns],
+    write_kurtogram_arrays(
+        &mut dir,
         &f.kurtogram_matrix,
+        &f.kurtogram_levels,
+        &f.kurtogram_frequencies_hz,
     )?;
     dir.write_json("evidence.json", &result.diagnosis.evidence)?;
-    save_figure(&dir, "kurtogram", &kurtogram_figure(result))?;
-    save_figure(&dir, "envelope_spectrum", &envelope_figure(result))?;
-    save_figure(&dir, "index_vs_depth", &curve_figure(result, calibration))?;
+    let speed_rpm = Some(summary.speed_rpm).filter(|s| s.is_finite() && *s > 0.0);
+    save_figure(&dir, "kurtogram", &kurtogram_figure(result, speed_rpm))?;
+    save_figure(
+        &dir,
+        "envelope_spectrum",
+        &envelope_figure(result, speed_rpm),
+    )?;
+    save_figure(
+        &dir,
+        "index_vs_depth",
+        &curve_figure(result, calibration, speed_rpm),
+    )?;
     dir.finish(summary)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::plot::svg_check::{circles, frame, inside, polylines, texts};
+    use epicyclic_diagnosis::calibration::curve::{CurvePoint, Trend};
+
+    #[test]
+    fn index_vs_depth_marks_the_signal_with_a_visible_point() {
+        let curve = IndexCurve {
+            index: "lempel_ziv".into(),
+            trend: Trend::Increasing,
+            points: (0..5)
+                .map(|k| {
+                    let mean = 0.3 + 0.02 * k as f64;
+                    CurvePoint {
+                        depth_m: k as f64 * 1e-3,
+                        mean,
+                        low: mean - 0.01,
+                        high: mean + 0.01,
+                        values: vec![mean],
+                    }
+                })
+                .collect(),
+        };
+        let chart = curve_chart(&curve, "lempel_ziv", 0.327, 1.37, [1.1, 1.6], Some(600.0));
+        assert!(chart.title.contains("600 r/min"), "{}", chart.title);
+        let dir = tempfile::tempdir().unwrap();
+        let out = OutputDir::create(dir.path().join("run")).unwrap();
+        save_figure(&out, "index_vs_depth", &chart).unwrap();
+        let svg = std::fs::read_to_string(out.file("index_vs_depth.svg").unwrap()).unwrap();
+        let plot = frame(&svg);
+        // Nothing drawn for the data collapses to a point.
+        for line in polylines(&svg) {
+            let (x, y): (Vec<f64>, Vec<f64>) = line.points.iter().copied().unzip();
+            let extent = |v: &[f64]| {
+                v.iter().cloned().fold(f64::NEG_INFINITY, f64::max)
+                    - v.iter().cloned().fold(f64::INFINITY, f64::min)
+            };
+            assert!(extent(&x) + extent(&y) > 0.0, "zero-length line {line:?}");
+        }
+        let marks: Vec<_> = circles(&svg)
+            .into_iter()
+            .filter(|(c, r, fill)| *r >= 4.0 && fill != "none" && inside(*c, plot, 0.0))
+            .collect();
+        assert!(!marks.is_empty(), "no visible mark of the signal");
+        // The mark sits at (1.37 mm, 0.327) on the axes' scale.
+        let x_of = |mm: f64| plot.0 + (plot.2 - plot.0) * mm / 4.0;
+        assert!(marks.iter().any(|(c, _, _)| (c.0 - x_of(1.37)).abs() < 2.0));
+        assert!(
+            texts(&svg)
+                .iter()
+                .any(|t| t.content == "this signal (0.3270)")
+        );
+    }
 }

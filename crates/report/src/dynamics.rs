@@ -4,8 +4,8 @@
 //! and 9.
 
 use crate::error::Error;
-use crate::output::OutputDir;
-use crate::plot::{LineChart, Series, VerticalMarker, save_figure};
+use crate::output::{ArrayInfo, OutputDir};
+use crate::plot::{LineChart, Series, VerticalMarker, save_figure, with_config_operating_point};
 use epicyclic::config::Config;
 use epicyclic::pipeline::dynamics::{DynamicsRun, analysis_record};
 use epicyclic_signal::spectrum::{Window, amplitude_spectrum};
@@ -55,7 +55,22 @@ pub fn write_dynamics(config: &Config, result: &DynamicsRun, out: &Path) -> Resu
     dir.write_config_echo(&config.to_toml_string()?)?;
     let interval = result.summary.output_interval_s;
     let first = &result.responses[0];
-    dir.write_array("time_s", &[first.sample_count()], &first.time_s)?;
+    let rate_hz = 1.0 / interval;
+    let signal = |name: String, units: &str, description: String, dimensions: &[&str]| {
+        ArrayInfo::new(name, units, description)
+            .dimensions(dimensions)
+            .sampled(rate_hz, "time_s")
+    };
+    dir.write_array(
+        signal(
+            "time_s".into(),
+            "s",
+            "instant of each output sample of the lumped dynamics".into(),
+            &["time"],
+        ),
+        &[first.sample_count()],
+        &first.time_s,
+    )?;
     let angle = config.sensor.accelerometer_angle_deg.to_radians();
     let mut force_series = Vec::new();
     let mut spectrum_series = Vec::new();
@@ -63,23 +78,58 @@ pub fn write_dynamics(config: &Config, result: &DynamicsRun, out: &Path) -> Resu
         let samples = response.sample_count();
         let name = &case.name;
         dir.write_array(
-            &format!("{name}_mesh_force_n"),
+            signal(
+                format!("{name}_mesh_force_n"),
+                "N",
+                format!(
+                    "{name}: dynamic mesh force along each line of action \
+                     (columns: the sun–planet meshes of planets 1 to N, then the ring–planet meshes)"
+                ),
+                &["time", "mesh"],
+            ),
             &[samples, response.mesh_count],
             &response.mesh_force_n,
         )?;
-        for (label, data) in [
-            ("displacement_m", &response.displacement_m),
-            ("velocity_m_s", &response.velocity_m_s),
-            ("acceleration_m_s2", &response.acceleration_m_s2),
+        for (label, units, quantity, data) in [
+            (
+                "displacement_m",
+                "m",
+                "displacement",
+                &response.displacement_m,
+            ),
+            ("velocity_m_s", "m/s", "velocity", &response.velocity_m_s),
+            (
+                "acceleration_m_s2",
+                "m/s^2",
+                "acceleration",
+                &response.acceleration_m_s2,
+            ),
         ] {
             dir.write_array(
-                &format!("{name}_{label}"),
+                signal(
+                    format!("{name}_{label}"),
+                    units,
+                    format!(
+                        "{name}: {quantity} of each degree of freedom of the lumped model \
+                         (x, y, u = r·θ of the carrier, ring, sun, then planets 1 to N; Lin & Parker 1999)"
+                    ),
+                    &["time", "dof"],
+                ),
                 &[samples, response.dof_count],
                 data,
             )?;
         }
         dir.write_array(
-            &format!("{name}_transducer_acceleration_m_s2"),
+            signal(
+                format!("{name}_transducer_acceleration_m_s2"),
+                "m/s^2",
+                format!(
+                    "{name}: ring acceleration along the radial direction of an accelerometer \
+                     at sensor.accelerometer_angle_deg = {:.1}°",
+                    config.sensor.accelerometer_angle_deg
+                ),
+                &["time"],
+            ),
             &[samples],
             &response.ring_transducer_acceleration(angle),
         )?;
@@ -89,12 +139,25 @@ pub fn write_dynamics(config: &Config, result: &DynamicsRun, out: &Path) -> Resu
             .map_err(epicyclic::Error::from)?;
         let bins = spectrum.values.len();
         dir.write_array(
-            &format!("{name}_spectrum_frequency_hz"),
+            ArrayInfo::new(
+                format!("{name}_spectrum_frequency_hz"),
+                "Hz",
+                format!("{name}: frequency of each line of {name}_spectrum_amplitude_n"),
+            )
+            .dimensions(&["frequency"]),
             &[bins],
             &spectrum.frequencies_hz,
         )?;
         dir.write_array(
-            &format!("{name}_spectrum_amplitude_n"),
+            ArrayInfo::new(
+                format!("{name}_spectrum_amplitude_n"),
+                "N",
+                format!(
+                    "{name}: one-sided amplitude spectrum of planet 1's sun–planet mesh force \
+                     over whole sun-fault cycles"
+                ),
+            )
+            .dimensions(&["frequency"]),
             &[bins],
             &spectrum.values,
         )?;
@@ -118,10 +181,13 @@ pub fn write_dynamics(config: &Config, result: &DynamicsRun, out: &Path) -> Resu
         &dir,
         "mesh_force",
         &LineChart {
-            title: "Sun–planet mesh force, planet 1, around its first meeting with the crack"
-                .into(),
+            title: with_config_operating_point(
+                "Sun–planet mesh force, planet 1, around its first meeting with the crack",
+                config,
+            ),
             x_label: "time (s)".into(),
             y_label: "dynamic mesh force (N)".into(),
+            reference_series: (result.responses.len() > 1).then_some(0),
             series: force_series,
             ..LineChart::default()
         },
@@ -160,9 +226,13 @@ pub fn write_dynamics(config: &Config, result: &DynamicsRun, out: &Path) -> Resu
         &dir,
         "mesh_force_spectrum",
         &LineChart {
-            title: "Spectrum of the sun–planet mesh force, planet 1".into(),
+            title: with_config_operating_point(
+                "Spectrum of the sun–planet mesh force, planet 1",
+                config,
+            ),
             x_label: "frequency (Hz)".into(),
             y_label: "amplitude (N)".into(),
+            reference_series: (result.responses.len() > 1).then_some(0),
             series: spectrum_series,
             markers,
             x_range: Some((0.0, upper)),

@@ -26,6 +26,14 @@ pub enum Error {
         /// Number of values given.
         actual: usize,
     },
+    /// An array's description that does not fit its data.
+    #[error("array '{name}' {message}")]
+    ArrayInfo {
+        /// Array name.
+        name: String,
+        /// What does not fit.
+        message: String,
+    },
     /// A second array of a name already written in this run folder.
     #[error("array '{0}' is written twice in one run folder")]
     DuplicateArray(String),

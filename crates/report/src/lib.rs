@@ -8,11 +8,14 @@
 //! # Quick start
 //!
 //! ```
-//! use epicyclic_report::OutputDir;
+//! use epicyclic_report::{ArrayInfo, OutputDir};
 //!
 //! let folder = tempfile::tempdir()?;
 //! let mut out = OutputDir::create(folder.path())?;
-//! out.write_array("time_s", &[3], &[0.0, 0.5, 1.0])?;
+//! let time = ArrayInfo::new("time_s", "s", "sample instants")
+//!     .dimensions(&["time"])
+//!     .sampled(2.0, "time_s");
+//! out.write_array(time, &[3], &[0.0, 0.5, 1.0])?;
 //! out.finish(&serde_json::json!({ "duration_s": 1.0 }))?;
 //! assert!(folder.path().join("time_s.npy").is_file());
 //! assert!(folder.path().join("results.h5").is_file());
@@ -31,4 +34,4 @@ pub mod signal;
 pub mod stiffness;
 
 pub use error::Error;
-pub use output::OutputDir;
+pub use output::{ArrayInfo, OutputDir};

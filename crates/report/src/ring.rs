@@ -4,7 +4,7 @@
 //! gauge strains, VTK and the deformed-mesh figure).
 
 use crate::error::Error;
-use crate::output::OutputDir;
+use crate::output::{ArrayInfo, OutputDir};
 use crate::plot::{DeformedMeshFigure, save_figure};
 use epicyclic::config::Config;
 use epicyclic::pipeline::ring_analysis::{RingModeAnalysis, RingStaticAnalysis};
@@ -28,9 +28,27 @@ pub fn write_ring_modes(
     let count = modes.frequencies_hz.len();
     let mut dir = OutputDir::create(out)?;
     dir.write_config_echo(&config.to_toml_string()?)?;
-    dir.write_array("frequencies_hz", &[count], &modes.frequencies_hz)?;
-    let nd: Vec<f64> = modes.nodal_diameters.iter().map(|&n| n as f64).collect();
-    dir.write_array("nodal_diameters", &[count], &nd)?;
+    dir.write_array(
+        ArrayInfo::new(
+            "frequencies_hz",
+            "Hz",
+            "natural frequency of each ring mode, ascending",
+        )
+        .dimensions(&["mode"]),
+        &[count],
+        &modes.frequencies_hz,
+    )?;
+    let nd: Vec<i64> = modes.nodal_diameters.iter().map(|&n| n as i64).collect();
+    dir.write_integer_array(
+        ArrayInfo::new(
+            "nodal_diameters",
+            "",
+            "dominant nodal-diameter number of each ring mode (0 for breathing)",
+        )
+        .dimensions(&["mode"]),
+        &[count],
+        &nd,
+    )?;
     let fields: Vec<PointField> = modes
         .pairs
         .vectors
@@ -63,14 +81,32 @@ pub fn write_ring_static(
     let u = &analysis.displacement_m;
     let mut dir = OutputDir::create(out)?;
     dir.write_config_echo(&config.to_toml_string()?)?;
-    dir.write_array("displacement", &[model.mesh.nodes.len(), 2], u)?;
+    dir.write_array(
+        ArrayInfo::new(
+            "displacement",
+            "m",
+            "static displacement (x, y) of each node of the ring mesh",
+        )
+        .dimensions(&["node", "component"]),
+        &[model.mesh.nodes.len(), 2],
+        u,
+    )?;
     let strains: Vec<f64> = analysis
         .summary
         .gauges
         .iter()
         .map(|r| r.microstrain)
         .collect();
-    dir.write_array("gauge_microstrain", &[strains.len()], &strains)?;
+    dir.write_array(
+        ArrayInfo::new(
+            "gauge_microstrain",
+            "1e-6",
+            "static strain (µε) of each gauge, in the order of the gauges of summary.json",
+        )
+        .dimensions(&["gauge"]),
+        &[strains.len()],
+        &strains,
+    )?;
     let field = PointField {
         name: "displacement".to_string(),
         components: 2,

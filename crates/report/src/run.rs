@@ -6,8 +6,8 @@
 //! cracked overlaid).
 
 use crate::error::Error;
-use crate::output::OutputDir;
-use crate::plot::{LineChart, Series, save_figure};
+use crate::output::{ArrayInfo, OutputDir};
+use crate::plot::{LineChart, Series, save_figure, with_config_operating_point};
 use epicyclic::config::Config;
 use epicyclic::pipeline::{DynamicsSource, Pipeline, RunOutcome, StageTimings, StrainRun};
 use serde::Serialize;
@@ -84,7 +84,7 @@ fn microstrain(e: &[f64]) -> Vec<f64> {
 }
 
 /// Strain at the first gauge vs time (Figs. 12/14), with the healthy run overlaid (Figs. 19/22).
-fn time_figure(run: &StrainRun, healthy: Option<&StrainRun>) -> LineChart {
+fn time_figure(config: &Config, run: &StrainRun, healthy: Option<&StrainRun>) -> LineChart {
     let tooth = run.gauge_teeth[0];
     let mut series = vec![Series {
         label: if healthy.is_some() {
@@ -106,16 +106,17 @@ fn time_figure(run: &StrainRun, healthy: Option<&StrainRun>) -> LineChart {
         );
     }
     LineChart {
-        title: format!("Root strain at ring tooth {tooth}"),
+        title: with_config_operating_point(&format!("Root strain at ring tooth {tooth}"), config),
         x_label: "time (s)".into(),
         y_label: "strain (µε)".into(),
         series,
+        reference_series: healthy.map(|_| 0),
         ..LineChart::default()
     }
 }
 
 /// Strain of teeth 1–25 (those gauged) at three instants a quarter planet pass apart (Fig. 16).
-fn teeth_figure(run: &StrainRun) -> Option<LineChart> {
+fn teeth_figure(config: &Config, run: &StrainRun) -> Option<LineChart> {
     let picked: Vec<usize> = (0..run.gauge_teeth.len())
         .filter(|&g| run.gauge_teeth[g] <= 25)
         .collect();
@@ -135,7 +136,7 @@ fn teeth_figure(run: &StrainRun) -> Option<LineChart> {
         })
         .collect();
     Some(LineChart {
-        title: "Root strain of ring teeth 1–25".into(),
+        title: with_config_operating_point("Root strain of ring teeth 1–25", config),
         x_label: "ring tooth".into(),
         y_label: "strain (µε)".into(),
         series,
@@ -143,10 +144,35 @@ fn teeth_figure(run: &StrainRun) -> Option<LineChart> {
     })
 }
 
-fn write_strain(out: &mut OutputDir, prefix: &str, run: &StrainRun) -> Result<(), Error> {
+/// Samples per second of the uniform instants `time_s` (1 for fewer than
+/// two instants).
+fn rate_of(time_s: &[f64]) -> f64 {
+    match (time_s.first(), time_s.last()) {
+        (Some(first), Some(last)) if time_s.len() > 1 && last > first => {
+            (time_s.len() - 1) as f64 / (last - first)
+        }
+        _ => 1.0,
+    }
+}
+
+fn write_strain(
+    out: &mut OutputDir,
+    prefix: &str,
+    what: &str,
+    run: &StrainRun,
+) -> Result<(), Error> {
     let flat: Vec<f64> = run.strain.iter().flatten().copied().collect();
     out.write_array(
-        &format!("{prefix}strain"),
+        ArrayInfo::new(
+            format!("{prefix}strain"),
+            "1",
+            format!(
+                "{what}: tooth-root strain (a ratio; ×1e6 for µε) at each gauge, \
+                 rows in the order of gauge_teeth"
+            ),
+        )
+        .dimensions(&["gauge", "time"])
+        .sampled(rate_of(&run.time_s), "time_s"),
         &[run.strain.len(), run.time_s.len()],
         &flat,
     )?;
@@ -172,27 +198,76 @@ pub fn run_and_write(
         dir.write_config_echo(&text)?;
     }
     let s = &outcome.strain;
-    dir.write_array("time_s", &[s.time_s.len()], &s.time_s)?;
-    write_strain(&mut dir, "", s)?;
-    let teeth: Vec<f64> = s.gauge_teeth.iter().map(|&t| t as f64).collect();
-    dir.write_array("gauge_teeth", &[teeth.len()], &teeth)?;
+    let rate_hz = rate_of(&s.time_s);
+    dir.write_array(
+        ArrayInfo::new("time_s", "s", "instant of each strain sample")
+            .dimensions(&["time"])
+            .sampled(rate_hz, "time_s"),
+        &[s.time_s.len()],
+        &s.time_s,
+    )?;
+    let what = if config.crack.is_some() {
+        "the train with the crack"
+    } else {
+        "the healthy train"
+    };
+    write_strain(&mut dir, "", what, s)?;
+    let teeth: Vec<i64> = s.gauge_teeth.iter().map(|&t| t as i64).collect();
+    dir.write_integer_array(
+        ArrayInfo::new(
+            "gauge_teeth",
+            "",
+            "ring tooth (1 to Z_r) whose root space carries each gauge",
+        )
+        .dimensions(&["gauge"]),
+        &[teeth.len()],
+        &teeth,
+    )?;
     let f = &outcome.forces;
+    let force_samples = f.force_n.first().map_or(0, Vec::len);
+    let force_rate_hz = 1.0 / f.time_step_s;
+    let force_time: Vec<f64> = (0..force_samples)
+        .map(|k| f.start_time_s + k as f64 * f.time_step_s)
+        .collect();
+    dir.write_array(
+        ArrayInfo::new(
+            "ring_mesh_force_time_s",
+            "s",
+            "instant of each ring_mesh_force_n sample (the lumped dynamics' output grid)",
+        )
+        .dimensions(&["time"])
+        .sampled(force_rate_hz, "ring_mesh_force_time_s"),
+        &[force_samples],
+        &force_time,
+    )?;
     let flat: Vec<f64> = f.force_n.iter().flatten().copied().collect();
     dir.write_array(
-        "ring_mesh_force_n",
-        &[f.force_n.len(), f.force_n.first().map_or(0, Vec::len)],
+        ArrayInfo::new(
+            "ring_mesh_force_n",
+            "N",
+            "compressive ring–planet mesh force of each planet along its line of action, \
+             the load of the ring model",
+        )
+        .dimensions(&["planet", "time"])
+        .sampled(force_rate_hz, "ring_mesh_force_time_s"),
+        &[f.force_n.len(), force_samples],
         &flat,
     )?;
     if let Some(h) = &healthy {
-        write_strain(&mut dir, "healthy_", &h.strain)?;
+        write_strain(
+            &mut dir,
+            "healthy_",
+            "the healthy twin of the cracked train",
+            &h.strain,
+        )?;
     }
     let tooth = s.gauge_teeth[0];
     save_figure(
         &dir,
         &format!("root_strain_tooth_{tooth}"),
-        &time_figure(s, healthy.as_ref().map(|h| &h.strain)),
+        &time_figure(config, s, healthy.as_ref().map(|h| &h.strain)),
     )?;
-    if let Some(fig) = teeth_figure(s) {
+    if let Some(fig) = teeth_figure(config, s) {
         save_figure(&dir, "teeth_1_25_strain", &fig)?;
     }
     let ring = &outcome.ring;
@@ -228,4 +303,88 @@ pub fn run_and_write(
     };
     dir.finish(&summary)?;
     Ok((outcome, summary))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::plot::svg_check::{frame, inside, polylines, texts};
+    use epicyclic::config::{ConfigSource, load};
+
+    /// Gauges at teeth 1–25, a strain pulse travelling along them.
+    fn strain_run(scale: f64) -> StrainRun {
+        let time_s: Vec<f64> = (0..2000).map(|k| k as f64 * 1e-4).collect();
+        let strain = (1..=25)
+            .map(|tooth| {
+                time_s
+                    .iter()
+                    .map(|t| scale * 1e-5 * (400.0 * t - f64::from(tooth) * 0.3).sin())
+                    .collect()
+            })
+            .collect();
+        StrainRun {
+            time_s,
+            strain,
+            gauge_teeth: (1..=25).collect(),
+            mesh_period_s: 0.004,
+            planet_pass_period_s: 0.1,
+        }
+    }
+
+    fn svg_of(chart: &LineChart) -> String {
+        let dir = tempfile::tempdir().unwrap();
+        let out = OutputDir::create(dir.path().join("run")).unwrap();
+        save_figure(&out, "figure", chart).unwrap();
+        std::fs::read_to_string(out.file("figure.svg").unwrap()).unwrap()
+    }
+
+    #[test]
+    fn the_root_strain_figure_keeps_the_healthy_trace_visible_and_names_the_operating_point() {
+        let config = load(&ConfigSource::Preset("wind-testbench".into())).unwrap();
+        let healthy = strain_run(1.0);
+        let mut cracked = healthy.clone();
+        for value in &mut cracked.strain[0][900..1000] {
+            *value *= 0.8;
+        }
+        let chart = time_figure(&config, &cracked, Some(&healthy));
+        assert!(
+            chart.title.contains("600 r/min") && chart.title.contains("500 N·m"),
+            "{}",
+            chart.title
+        );
+        let svg = svg_of(&chart);
+        let plot = frame(&svg);
+        let data: Vec<_> = polylines(&svg)
+            .into_iter()
+            .enumerate()
+            .filter(|(_, p)| p.points.len() > 2 && p.points.iter().all(|&q| inside(q, plot, 0.0)))
+            .collect();
+        let cracked_lines: Vec<_> = data.iter().filter(|(_, p)| p.stroke == "#D62728").collect();
+        let healthy_lines: Vec<_> = data.iter().filter(|(_, p)| p.stroke != "#D62728").collect();
+        assert!(!cracked_lines.is_empty() && !healthy_lines.is_empty());
+        let last_cracked = cracked_lines.iter().map(|(k, _)| *k).max();
+        for (k, line) in &healthy_lines {
+            assert!(
+                Some(*k) > last_cracked,
+                "the healthy trace is drawn under the crack trace"
+            );
+            assert!(line.width < cracked_lines[0].1.width);
+        }
+    }
+
+    #[test]
+    fn the_teeth_figure_numbers_its_teeth_without_decimals() {
+        let config = load(&ConfigSource::Preset("wind-testbench".into())).unwrap();
+        let chart = teeth_figure(&config, &strain_run(1.0)).unwrap();
+        assert!(chart.title.contains("600 r/min"), "{}", chart.title);
+        let svg = svg_of(&chart);
+        let plot = frame(&svg);
+        let teeth: Vec<String> = texts(&svg)
+            .into_iter()
+            .filter(|t| t.bounds.1 > plot.3 && t.content.parse::<f64>().is_ok())
+            .map(|t| t.content)
+            .collect();
+        assert!(teeth.len() >= 4, "{teeth:?}");
+        assert!(teeth.iter().all(|t| !t.contains('.')), "{teeth:?}");
+    }
 }

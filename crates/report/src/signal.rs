@@ -3,7 +3,7 @@
 //! (`epicyclic envelope`), with their figures.
 
 use crate::error::Error;
-use crate::output::OutputDir;
+use crate::output::{ArrayInfo, OutputDir};
 use crate::plot::{Heatmap, HighlightedCells, LineChart, Series, VerticalMarker, save_figure};
 use epicyclic::signal_analysis::{EnvelopeAnalysis, KurtogramAnalysis};
 use epicyclic_signal::Kurtogram;
@@ -45,21 +45,58 @@ fn kurtogram_figure(kurtogram: &Kurtogram) -> Heatmap {
     }
 }
 
+/// Writes the fast-kurtogram matrix `kurtogram` (level × frequency) with
+/// its axes `kurtogram_levels` and `kurtogram_frequencies_hz`.
+pub(crate) fn write_kurtogram_arrays(
+    dir: &mut OutputDir,
+    matrix: &[f64],
+    levels: &[f64],
+    frequencies_hz: &[f64],
+) -> Result<(), Error> {
+    dir.write_array(
+        ArrayInfo::new(
+            "kurtogram",
+            "1",
+            "spectral kurtosis of each band of the fast kurtogram (Antoni 2007), \
+             rows the levels of kurtogram_levels, columns the frequencies of kurtogram_frequencies_hz",
+        )
+        .dimensions(&["level", "frequency"]),
+        &[levels.len(), frequencies_hz.len()],
+        matrix,
+    )?;
+    dir.write_array(
+        ArrayInfo::new(
+            "kurtogram_levels",
+            "1",
+            "level k of each kurtogram row (k, k + log2(3) − 1 for the 1/3-binary rows)",
+        )
+        .dimensions(&["level"]),
+        &[levels.len()],
+        levels,
+    )?;
+    dir.write_array(
+        ArrayInfo::new(
+            "kurtogram_frequencies_hz",
+            "Hz",
+            "frequency of each kurtogram column, 0 to half the sampling rate",
+        )
+        .dimensions(&["frequency"]),
+        &[frequencies_hz.len()],
+        frequencies_hz,
+    )?;
+    Ok(())
+}
+
 /// Writes `kurtogram.npy` (the matrix), `kurtogram_levels.npy`,
 /// `kurtogram_frequencies_hz.npy`, the figure `kurtogram.png/.svg` and
 /// `summary.json` of `analysis` into `out`.
 pub fn write_kurtogram(analysis: &KurtogramAnalysis, out: &Path) -> Result<(), Error> {
     let kurtogram = &analysis.kurtogram;
     let mut dir = OutputDir::create(out)?;
-    dir.write_array(
-        "kurtogram",
-        &[kurtogram.rows(), kurtogram.columns()],
+    write_kurtogram_arrays(
+        &mut dir,
         &kurtogram.matrix,
-    )?;
-    dir.write_array("kurtogram_levels", &[kurtogram.rows()], &kurtogram.levels)?;
-    dir.write_array(
-        "kurtogram_frequencies_hz",
-        &[kurtogram.columns()],
+        &kurtogram.levels,
         &kurtogram.frequencies_hz,
     )?;
     save_figure(&dir, "kurtogram", &kurtogram_figure(kurtogram))?;
@@ -79,14 +116,55 @@ pub fn write_envelope(
     let (frequencies, values) = analysis.spectrum.one_sided();
     let samples = &analysis.envelope.samples;
     let mut dir = OutputDir::create(out)?;
-    dir.write_array("squared_envelope_spectrum", &[values.len()], values)?;
     dir.write_array(
-        "squared_envelope_spectrum_frequencies_hz",
+        ArrayInfo::new(
+            "squared_envelope_spectrum",
+            "",
+            "one-sided amplitude spectrum of the squared envelope of the band, \
+             in the squared units of the signal",
+        )
+        .dimensions(&["frequency"]),
+        &[values.len()],
+        values,
+    )?;
+    dir.write_array(
+        ArrayInfo::new(
+            "squared_envelope_spectrum_frequencies_hz",
+            "Hz",
+            "frequency of each line of squared_envelope_spectrum",
+        )
+        .dimensions(&["frequency"]),
         &[frequencies.len()],
         frequencies,
     )?;
+    let envelope_rate_hz = analysis.envelope.sampling_rate_hz;
     let interleaved: Vec<f64> = samples.iter().flat_map(|z| [z.re, z.im]).collect();
-    dir.write_complex_array("band_envelope", &[samples.len()], &interleaved)?;
+    dir.write_complex_array(
+        ArrayInfo::new(
+            "band_envelope",
+            "",
+            "complex envelope of the band (after decimation and transient trimming), \
+             in the units of the signal",
+        )
+        .dimensions(&["time"])
+        .sampled(envelope_rate_hz, "band_envelope_time_s"),
+        &[samples.len()],
+        &interleaved,
+    )?;
+    let envelope_time: Vec<f64> = (0..samples.len())
+        .map(|k| k as f64 / envelope_rate_hz)
+        .collect();
+    dir.write_array(
+        ArrayInfo::new(
+            "band_envelope_time_s",
+            "s",
+            "instant of each band_envelope sample, from its first kept sample",
+        )
+        .dimensions(&["time"])
+        .sampled(envelope_rate_hz, "band_envelope_time_s"),
+        &[samples.len()],
+        &envelope_time,
+    )?;
     let highest_mark = marks_hz.iter().cloned().fold(0.0, f64::max);
     let x_max = (4.0 * highest_mark)
         .max(summary.peaks_hz.iter().cloned().fold(0.0, f64::max) * 1.2)

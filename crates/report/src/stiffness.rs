@@ -4,8 +4,8 @@
 //! Figs. 4, 5 and 7.
 
 use crate::error::Error;
-use crate::output::OutputDir;
-use crate::plot::{LineChart, Series, save_figure};
+use crate::output::{ArrayInfo, OutputDir};
+use crate::plot::{LineChart, Series, save_figure, with_config_operating_point};
 use epicyclic::config::Config;
 use epicyclic::pipeline::stiffness::StiffnessRun;
 use std::path::Path;
@@ -64,6 +64,7 @@ fn mesh_figure(
         x_label: "time (ms)".into(),
         y_label: "mesh stiffness (10⁹ N/m)".into(),
         series,
+        reference_series: cracked.map(|_| 0),
         ..LineChart::default()
     }
 }
@@ -82,32 +83,69 @@ pub fn write_stiffness(config: &Config, result: &StiffnessRun, out: &Path) -> Re
     let planets = tables.sun_planet_n_per_m.len();
     let samples = tables.sample_count();
     let time: Vec<f64> = (0..samples).map(|k| tables.time_at(k)).collect();
-    dir.write_array("time_s", &[samples], &time)?;
+    let rate_hz = 1.0 / tables.time_step_s;
+    let over_time = |name: &str, units: &str, description: &str| {
+        ArrayInfo::new(name, units, description)
+            .dimensions(&["planet", "time"])
+            .sampled(rate_hz, "time_s")
+    };
     dir.write_array(
-        "sun_planet_stiffness_n_per_m",
+        ArrayInfo::new("time_s", "s", "instant of each stiffness sample")
+            .dimensions(&["time"])
+            .sampled(rate_hz, "time_s"),
+        &[samples],
+        &time,
+    )?;
+    let crack_state = if result.cracked.is_some() {
+        "with the crack"
+    } else {
+        "healthy"
+    };
+    dir.write_array(
+        over_time(
+            "sun_planet_stiffness_n_per_m",
+            "N/m",
+            &format!("sun–planet mesh stiffness of each planet, {crack_state}"),
+        ),
         &[planets, samples],
         &flatten(&tables.sun_planet_n_per_m),
     )?;
     dir.write_array(
-        "ring_planet_stiffness_n_per_m",
+        over_time(
+            "ring_planet_stiffness_n_per_m",
+            "N/m",
+            &format!("ring–planet mesh stiffness of each planet, {crack_state}"),
+        ),
         &[planets, samples],
         &flatten(&tables.ring_planet_n_per_m),
     )?;
     if result.cracked.is_some() {
         dir.write_array(
-            "sun_planet_stiffness_healthy_n_per_m",
+            over_time(
+                "sun_planet_stiffness_healthy_n_per_m",
+                "N/m",
+                "sun–planet mesh stiffness of each planet of the healthy train",
+            ),
             &[planets, samples],
             &flatten(&result.healthy.sun_planet_n_per_m),
         )?;
         dir.write_array(
-            "ring_planet_stiffness_healthy_n_per_m",
+            over_time(
+                "ring_planet_stiffness_healthy_n_per_m",
+                "N/m",
+                "ring–planet mesh stiffness of each planet of the healthy train",
+            ),
             &[planets, samples],
             &flatten(&result.healthy.ring_planet_n_per_m),
         )?;
     }
-    for (name, pair) in [
-        ("sun_planet", &result.models.meshes.sun_planet),
-        ("ring_planet", &result.models.meshes.ring_planet),
+    for (name, mesh, pair) in [
+        ("sun_planet", "sun–planet", &result.models.meshes.sun_planet),
+        (
+            "ring_planet",
+            "ring–planet",
+            &result.models.meshes.ring_planet,
+        ),
     ] {
         let table = pair
             .table(config.stiffness.contact_positions, None)
@@ -116,9 +154,27 @@ pub fn write_stiffness(config: &Config, result: &StiffnessRun, out: &Path) -> Re
         let positions: Vec<f64> = (0..n)
             .map(|i| i as f64 * pair.line_of_action.length_m() / (n - 1) as f64)
             .collect();
-        dir.write_array(&format!("{name}_pair_position_m"), &[n], &positions)?;
         dir.write_array(
-            &format!("{name}_pair_stiffness_n_per_m"),
+            ArrayInfo::new(
+                format!("{name}_pair_position_m"),
+                "m",
+                format!(
+                    "position along the {mesh} path of contact, from the start of contact at the driver's root"
+                ),
+            )
+            .dimensions(&["position"]),
+            &[n],
+            &positions,
+        )?;
+        dir.write_array(
+            ArrayInfo::new(
+                format!("{name}_pair_stiffness_n_per_m"),
+                "N/m",
+                format!(
+                    "stiffness of one healthy {mesh} tooth pair at each position of {name}_pair_position_m"
+                ),
+            )
+            .dimensions(&["position"]),
             &[n],
             table.values_n_per_m(),
         )?;
@@ -130,18 +186,59 @@ pub fn write_stiffness(config: &Config, result: &StiffnessRun, out: &Path) -> Re
             .iter()
             .flat_map(|s| s.stiffness_n_per_m.iter().copied())
             .collect();
-        let teeth: Vec<f64> = split
+        let numbering = &result.models.numbering;
+        let teeth: Vec<i64> = split
             .iter()
-            .flat_map(|s| s.tooth_index.iter().map(|&t| f64::from(t)))
+            .flat_map(|s| {
+                s.tooth_index.iter().enumerate().map(|(k, &t)| {
+                    let in_contact = usize::from(s.pairs_in_contact[k / slots]);
+                    if k % slots < in_contact {
+                        numbering.fe_tooth(i64::from(t)) as i64 + 1
+                    } else {
+                        0
+                    }
+                })
+            })
             .collect();
         let positions: Vec<f64> = split
             .iter()
             .flat_map(|s| s.contact_position_m.iter().copied())
             .collect();
         let shape = [planets, samples, slots];
-        dir.write_array("ring_planet_split_stiffness_n_per_m", &shape, &stiffness)?;
-        dir.write_array("ring_planet_split_ring_tooth", &shape, &teeth)?;
-        dir.write_array("ring_planet_split_position_m", &shape, &positions)?;
+        let per_pair = |name: &str, units: &str, description: &str| {
+            ArrayInfo::new(name, units, description)
+                .dimensions(&["planet", "time", "pair"])
+                .sampled(rate_hz, "time_s")
+        };
+        dir.write_array(
+            per_pair(
+                "ring_planet_split_stiffness_n_per_m",
+                "N/m",
+                "stiffness of each ring–planet tooth pair in contact (0 in an empty slot); \
+                 the pairs of a sample sum to ring_planet_stiffness_n_per_m",
+            ),
+            &shape,
+            &stiffness,
+        )?;
+        dir.write_integer_array(
+            per_pair(
+                "ring_planet_split_ring_tooth",
+                "",
+                "ring tooth (1 to Z_r, the numbering of the gauges and cracks) of each pair \
+                 in contact, 0 in an empty slot",
+            ),
+            &shape,
+            &teeth,
+        )?;
+        dir.write_array(
+            per_pair(
+                "ring_planet_split_position_m",
+                "m",
+                "position of each pair's contact along the ring–planet path of contact",
+            ),
+            &shape,
+            &positions,
+        )?;
     }
     let dt = tables.time_step_s;
     let mesh_period = 1.0 / result.summary.mesh_frequency_hz.max(f64::MIN_POSITIVE);
@@ -153,7 +250,7 @@ pub fn write_stiffness(config: &Config, result: &StiffnessRun, out: &Path) -> Re
     });
     let cracked = result.cracked.as_ref();
     let sun_fig = mesh_figure(
-        "Sun–planet mesh stiffness",
+        &with_config_operating_point("Sun–planet mesh stiffness", config),
         &result.healthy.sun_planet_n_per_m,
         cracked.map(|t| t.sun_planet_n_per_m.as_slice()),
         dt,
@@ -162,7 +259,7 @@ pub fn write_stiffness(config: &Config, result: &StiffnessRun, out: &Path) -> Re
     );
     save_figure(&dir, "sun_planet_stiffness", &sun_fig)?;
     let ring_fig = mesh_figure(
-        "Ring–planet mesh stiffness",
+        &with_config_operating_point("Ring–planet mesh stiffness", config),
         &result.healthy.ring_planet_n_per_m,
         cracked.map(|t| t.ring_planet_n_per_m.as_slice()),
         dt,

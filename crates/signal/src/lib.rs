@@ -12,6 +12,7 @@ pub mod ar;
 pub mod envelope;
 pub mod error;
 pub mod fir;
+pub mod harmonic_comb;
 pub mod hilbert;
 pub mod indicators;
 pub mod kurtogram;

@@ -1,4 +1,10 @@
-//! Resampling of a uniformly sampled signal at other instants.
+//! Resampling of a uniformly sampled signal at other instants: cubic
+//! interpolation of a finely sampled history, band-limited (windowed-sinc)
+//! interpolation at a fractional sample, and band-limited conversion of a
+//! whole record from one sampling rate to another.
+
+use crate::anti_alias::anti_alias_low_pass;
+use crate::error::{SignalError, check_finite, check_sampling_rate};
 
 /// Catmull–Rom interpolation of the uniformly sampled `values` (first sample
 /// at `start_s`, step `step_s`) at the times `k/rate_hz`, `k = 0..count`
@@ -75,9 +81,105 @@ pub fn sinc_at(values: &[f64], position: f64, periodic: bool) -> f64 {
     sum / weights
 }
 
+/// `samples` (sampled at `from_hz`) converted to the rate `to_hz`,
+/// band-limited: to a lower rate, the record is first low-passed with the
+/// zero-phase anti-alias filter of [`anti_alias_low_pass`] (flat to
+/// `pass_fraction · to_hz`, below −50 dB from `to_hz/2`), so that nothing
+/// above the new Nyquist frequency folds into the band; then every output
+/// instant `k/to_hz` inside the record is read by [`sinc_at`] (flat to
+/// about 0.44 of the lower rate). To a higher rate the signal is already
+/// band-limited and is only interpolated. Equal rates return the record
+/// unchanged.
+pub fn resample_band_limited(
+    samples: &[f64],
+    from_hz: f64,
+    to_hz: f64,
+    pass_fraction: f64,
+) -> Result<Vec<f64>, SignalError> {
+    check_sampling_rate(from_hz)?;
+    check_sampling_rate(to_hz)?;
+    check_finite("samples", samples, 2)?;
+    if !(pass_fraction > 0.0 && pass_fraction < 0.5) {
+        return Err(SignalError::out_of_range(
+            "pass_fraction",
+            pass_fraction,
+            "a pass-band edge between 0 and 0.5 of the new rate",
+        ));
+    }
+    if from_hz == to_hz {
+        return Ok(samples.to_vec());
+    }
+    let band_limited = if to_hz < from_hz {
+        anti_alias_low_pass(samples, from_hz, pass_fraction * to_hz, 0.5 * to_hz)?
+    } else {
+        samples.to_vec()
+    };
+    let ratio = from_hz / to_hz;
+    let count = ((samples.len() - 1) as f64 / ratio).floor() as usize + 1;
+    Ok((0..count)
+        .map(|k| sinc_at(&band_limited, k as f64 * ratio, false))
+        .collect())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Two tones of unit amplitude at `f1`, `f2` Hz, read at `t` s.
+    fn tones(t: f64, f1: f64, f2: f64) -> f64 {
+        let w = 2.0 * std::f64::consts::PI;
+        (w * f1 * t + 0.4).sin() + (w * f2 * t - 1.1).cos()
+    }
+
+    #[test]
+    fn a_record_keeps_its_band_at_another_rate_and_loses_what_the_new_rate_cannot_hold() {
+        // a strain record simulated at 8750 Hz read at the calibration's
+        // 8192 Hz: tones inside 0.4 of the new rate come through at the
+        // closed-form values, a tone above the new Nyquist frequency of
+        // 4096 Hz (4.2 kHz, below the record's 4375 Hz) is removed
+        let (from, to) = (8750.0, 8192.0);
+        let record: Vec<f64> = (0..8750)
+            .map(|k| tones(k as f64 / from, 218.75, 3000.0))
+            .collect();
+        let down = resample_band_limited(&record, from, to, 0.4).unwrap();
+        // instants k/8192 up to the last one at 8749/8750 s
+        assert_eq!(down.len(), 8192);
+        let interior = 200..down.len() - 200;
+        let worst = interior
+            .clone()
+            .map(|k| (down[k] - tones(k as f64 / to, 218.75, 3000.0)).abs())
+            .fold(0.0, f64::max);
+        assert!(worst < 5e-3, "in-band error {worst}");
+        let alias: Vec<f64> = (0..8750)
+            .map(|k| (2.0 * std::f64::consts::PI * 4200.0 * k as f64 / from).sin())
+            .collect();
+        let removed = resample_band_limited(&alias, from, to, 0.4).unwrap();
+        let peak = removed[interior].iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        assert!(
+            peak < 3.2e-3,
+            "a 4.2 kHz tone folds in at {peak} (> −50 dB)"
+        );
+        // up to a higher rate the tones are only interpolated
+        let up = resample_band_limited(&record, from, 10_000.0, 0.4).unwrap();
+        let worst = (200..up.len() - 200)
+            .map(|k| (up[k] - tones(k as f64 / 10_000.0, 218.75, 3000.0)).abs())
+            .fold(0.0, f64::max);
+        assert!(worst < 5e-3, "upsampled error {worst}");
+        assert_eq!(
+            resample_band_limited(&record, from, from, 0.4).unwrap(),
+            record
+        );
+    }
+
+    #[test]
+    fn band_limited_resampling_refuses_rates_and_records_it_cannot_use() {
+        let record = vec![0.0; 100];
+        for (from, to, pass) in [(0.0, 10.0, 0.4), (10.0, f64::NAN, 0.4), (10.0, 5.0, 0.5)] {
+            assert!(resample_band_limited(&record, from, to, pass).is_err());
+        }
+        assert!(resample_band_limited(&[1.0], 10.0, 5.0, 0.4).is_err());
+        assert!(resample_band_limited(&[1.0, f64::NAN, 2.0], 10.0, 5.0, 0.4).is_err());
+    }
 
     #[test]
     fn sinc_interpolation_keeps_tones_up_to_four_tenths_of_the_rate() {

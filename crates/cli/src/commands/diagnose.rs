@@ -1,7 +1,10 @@
 //! `epicyclic diagnose`: verdict (healthy, sun crack, ring crack), crack
 //! depth with an interval and the evidence for a measured or simulated
-//! signal file, with a calibration made for the gearbox (the embedded one
-//! of the preset when none is given).
+//! signal file, or for one gauge of a run folder of `epicyclic run`
+//! (`--input runs/X --gauge-tooth K`: the run's gearbox and speed are used
+//! unless given), with a calibration made for the gearbox (the embedded one
+//! of the preset when none is given). A signal at another rate than the
+//! calibration's is resampled to it, band-limited, and the summary says so.
 
 use super::Global;
 use super::common::{GearboxSource, JsonOutput, OutDir, naming_flags};
@@ -9,6 +12,7 @@ use super::kurtogram::{InputArgs, print_summary};
 use anyhow::{Context, anyhow};
 use clap::Args as ClapArgs;
 use epicyclic::diagnosis::{diagnose_signal, embedded_calibration, read_calibration};
+use epicyclic::run_folder::{is_run_folder, read_run_gauge};
 use epicyclic_report::diagnosis::write_diagnosis;
 
 /// Options of `epicyclic diagnose`.
@@ -18,13 +22,15 @@ pub struct DiagnoseArgs {
     input: InputArgs,
     #[command(flatten)]
     source: GearboxSource,
-    /// Sun input speed during the recording, r/min (required).
+    /// Sun input speed during the recording, r/min (required for a signal
+    /// file; a run folder's own speed by default).
     #[arg(long, allow_negative_numbers = true)]
     speed_rpm: Option<f64>,
     /// Calibration file (`epicyclic calibrate`); default: the preset's embedded one.
     #[arg(long)]
     calibration: Option<std::path::PathBuf>,
-    /// 1-based ring tooth whose root space carries the gauge.
+    /// 1-based ring tooth whose root space carries the gauge (for a run
+    /// folder: which of its gauges to diagnose).
     #[arg(long, default_value_t = 1)]
     gauge_tooth: usize,
     #[command(flatten)]
@@ -38,7 +44,34 @@ pub fn run(args: DiagnoseArgs, global: &Global) -> anyhow::Result<()> {
     if let Some(out) = &args.out.out {
         global.check_run_folder(out)?;
     }
-    let config = args.source.load()?;
+    let run = if is_run_folder(&args.input.input) {
+        if args.input.fs.is_some() || args.input.column.is_some() {
+            return Err(anyhow!(
+                "--input {} is a run folder: its sampling rate comes from its time_s.npy and \
+                 the gauge is chosen with --gauge-tooth; leave --fs and --column out",
+                args.input.input.display()
+            ));
+        }
+        Some(
+            read_run_gauge(&args.input.input, args.gauge_tooth)
+                .map_err(|e| naming_flags(e, &vec![("--gauge-tooth", "gauge_tooth")]))
+                .with_context(|| {
+                    format!("reading the run folder {}", args.input.input.display())
+                })?,
+        )
+    } else {
+        None
+    };
+    let explicit_gearbox = args.source.preset.is_some() || args.source.config.is_some();
+    let config = match &run {
+        Some(run) if !explicit_gearbox => run.config.healthy(),
+        _ => args.source.load()?,
+    };
+    let speed_rpm = args.speed_rpm.or_else(|| {
+        run.as_ref()
+            .and_then(|r| r.config.operating.as_ref())
+            .map(|o| o.input_speed_rpm)
+    });
     let calibration = match (&args.calibration, &args.source.preset, &args.source.config) {
         (Some(path), _, _) => read_calibration(path)?,
         (None, _, Some(path)) => {
@@ -57,7 +90,10 @@ pub fn run(args: DiagnoseArgs, global: &Global) -> anyhow::Result<()> {
             })??
         }
     };
-    let input = args.input.load()?;
+    let input = match run {
+        Some(run) => run.input,
+        None => args.input.load()?,
+    };
     let announce = || {
         if !global.quiet {
             eprintln!(
@@ -71,7 +107,7 @@ pub fn run(args: DiagnoseArgs, global: &Global) -> anyhow::Result<()> {
         &calibration,
         &input.samples,
         input.sampling_rate_hz,
-        args.speed_rpm,
+        speed_rpm,
         args.gauge_tooth,
         &announce,
     )
@@ -85,6 +121,17 @@ pub fn run(args: DiagnoseArgs, global: &Global) -> anyhow::Result<()> {
         )
     })
     .with_context(|| format!("diagnosis of {}", args.input.input.display()))?;
+    if !global.quiet {
+        if let Some(from_hz) = summary.resampled_from_hz {
+            eprintln!(
+                "resampled the signal from {from_hz} Hz to the calibration's {} Hz (band-limited)",
+                summary.sampling_rate_hz
+            );
+        }
+        for warning in &summary.warnings {
+            eprintln!("warning: {warning}");
+        }
+    }
     if let Some(out) = &args.out.out {
         write_diagnosis(out, &result, &summary, &calibration)?;
     }

@@ -106,8 +106,9 @@ pub fn run(args: RunArgs, global: &Global) -> anyhow::Result<()> {
         });
         if let Some(g) = hottest {
             println!(
-                "{} gauges; largest tensile root strain {:.2} µε at tooth {} ({} method, {} modes, {} ring DOF)",
+                "{} gauge{}; largest tensile root strain {:.2} µε at tooth {} ({} method, {} modes, {} ring DOF)",
                 summary.gauges.len(),
+                if summary.gauges.len() == 1 { "" } else { "s" },
                 g.max_tensile_microstrain,
                 g.tooth,
                 summary.method,

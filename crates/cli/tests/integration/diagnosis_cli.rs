@@ -10,7 +10,7 @@ use epicyclic::diagnosis::calibrate::signal_duration_s;
 use epicyclic::diagnosis::{SensorSettings, embedded_calibration, simulate_sensor_signal};
 use epicyclic_diagnosis::Condition;
 use epicyclic_diagnosis::calibration::CalibrationCase;
-use epicyclic_report::OutputDir;
+use epicyclic_report::{ArrayInfo, OutputDir};
 use std::path::Path;
 
 const SPEED_RPM: f64 = 900.0;
@@ -47,7 +47,8 @@ fn write_csv(path: &Path, signal: &[f64]) {
 /// `NAME.npy` in a run folder `folder` written by the report crate.
 fn write_npy(folder: &Path, name: &str, signal: &[f64]) {
     let mut out = OutputDir::create(folder).unwrap();
-    out.write_array(name, &[signal.len()], signal).unwrap();
+    let info = ArrayInfo::new(name, "1", "a strain signal").dimensions(&["time"]);
+    out.write_array(info, &[signal.len()], signal).unwrap();
     out.finish(&serde_json::json!({})).unwrap();
 }
 
@@ -112,6 +113,7 @@ fn diagnose_reads_csv_and_npy_and_names_the_condition() {
     ] {
         assert!(out.join(figure).is_file(), "{figure}");
     }
+    common::assert_self_describing(&out);
 }
 
 fn failure(args: &[&str]) -> String {
@@ -180,17 +182,25 @@ fn diagnose_explains_bad_input() {
             && message.contains("recalibrate"),
         "{message}"
     );
-    // A signal sampled at another rate than the calibration's.
+    // A gauge tooth outside 1 to Z_r is said to be that, not "another
+    // gearbox" (defect: both read "calibration is for another gearbox").
     let message = failure(&[
         "diagnose",
         "--input",
         input,
         "--fs",
-        "10000",
+        "8192",
         "--speed-rpm",
         "600",
+        "--gauge-tooth",
+        "0",
     ]);
-    assert!(message.contains("sampling_rate_hz"), "{message}");
+    assert!(
+        message.contains("--gauge-tooth (sets gauge_tooth) = 0")
+            && message.contains("a ring tooth from 1 to 100")
+            && !message.contains("another gearbox"),
+        "{message}"
+    );
 }
 
 #[test]
@@ -244,4 +254,65 @@ fn sharded_calibration_merges_into_the_whole_sweep() {
     ]);
     assert!(!status.status.success());
     assert!(String::from_utf8_lossy(&status.stderr).contains("missing case"));
+}
+
+#[test]
+fn a_run_folder_goes_straight_into_diagnose() {
+    // defect: `run` wrote gauges × samples at 8750 Hz, the readers took
+    // samples × columns and the calibration wants 8192 Hz, so a simulation
+    // could not be diagnosed without reshaping and resampling by hand
+    let dir = tempfile::tempdir().unwrap();
+    let run = dir.path().join("cracked");
+    let output = epicyclic(&[
+        "run",
+        "--crack",
+        "ring:tooth=1,depth_mm=4",
+        "--gauges",
+        "1,2",
+        "--duration-s",
+        "2",
+        "--quiet",
+        "--out",
+        run.to_str().unwrap(),
+    ]);
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let output = epicyclic(&[
+        "diagnose",
+        "--input",
+        run.to_str().unwrap(),
+        "--gauge-tooth",
+        "1",
+        "--json",
+    ]);
+    let summary = json_of(&output);
+    assert_eq!(summary["verdict"], "ring_crack", "{summary}");
+    let depth = summary["depth_mm"].as_f64().unwrap();
+    assert!((3.0..=4.0).contains(&depth), "depth {depth} mm");
+    assert_eq!(summary["resampled_from_hz"], 8750.0);
+    assert_eq!(summary["sampling_rate_hz"], 8192.0);
+    assert_eq!(summary["speed_rpm"], 600.0, "the run's own speed");
+    assert_eq!(summary["warnings"], serde_json::json!([]));
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(
+        stderr.contains("resampled the signal from 8750 Hz"),
+        "{stderr}"
+    );
+    // a tooth the run did not gauge, and a rate given for a run folder
+    let message = failure(&[
+        "diagnose",
+        "--input",
+        run.to_str().unwrap(),
+        "--gauge-tooth",
+        "3",
+    ]);
+    assert!(
+        message.contains("--gauge-tooth") && message.contains("gauged: 1, 2"),
+        "{message}"
+    );
+    let message = failure(&["diagnose", "--input", run.to_str().unwrap(), "--fs", "8192"]);
+    assert!(message.contains("leave --fs and --column out"), "{message}");
 }

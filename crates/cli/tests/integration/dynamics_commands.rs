@@ -107,6 +107,7 @@ fn dynamics_writes_forces_spectra_figures_and_summary() {
     ] {
         assert!(out.join(file).is_file(), "missing {file}");
     }
+    common::assert_self_describing(&out);
 }
 
 #[test]

@@ -50,6 +50,7 @@ fn ring_modes_plain_free_ring_json() {
     ] {
         assert!(out.join(file).exists(), "missing {file}");
     }
+    common::assert_self_describing(&out);
 }
 
 /// The flags of the ring model set its configuration keys: the support
@@ -156,6 +157,7 @@ fn ring_static_writes_gauges_vtk_and_figure() {
     ] {
         assert!(out.join(file).exists(), "missing {file}");
     }
+    common::assert_self_describing(&out);
     // ring teeth are numbered 1 to 100 as in the seed paper
     assert_eq!(summary["load"]["tooth"], 5);
     assert_eq!(summary["gauges"][0]["tooth"], 1);

@@ -52,6 +52,7 @@ fn short_run_writes_the_run_folder_and_summary() {
     ] {
         assert!(Path::new(&out).join(file).exists(), "{file} missing");
     }
+    common::assert_self_describing(&out);
 }
 
 #[test]

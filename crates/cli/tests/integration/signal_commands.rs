@@ -49,6 +49,7 @@ fn kurtogram_reports_the_matlab_optimum_and_writes_its_run_folder() {
     ] {
         assert!(out.join(file).is_file(), "{file} missing");
     }
+    common::assert_self_describing(&out);
     // The matrix file is 16 x 768 float64 (header + 98 304 bytes).
     let bytes = std::fs::read(out.join("kurtogram.npy")).unwrap();
     assert!(String::from_utf8_lossy(&bytes[..128]).contains("(16, 768)"));
@@ -87,6 +88,7 @@ fn envelope_finds_the_outer_race_fault_of_a_real_bearing() {
     );
     assert!(out.join("squared_envelope_spectrum.png").is_file());
     assert!(out.join("band_envelope.npy").is_file());
+    common::assert_self_describing(&out);
     let svg = std::fs::read_to_string(out.join("squared_envelope_spectrum.svg")).unwrap();
     assert!(svg.contains("81.125 Hz"), "fault marker label missing");
 }

@@ -62,6 +62,7 @@ fn writes_tables_figures_and_the_summary_keys() {
     ] {
         assert!(out.join(file).is_file(), "missing {file}");
     }
+    common::assert_self_describing(&out);
     // one pair's curve along the path of contact and the per-pair split of
     // the tables are different arrays (0.3.0 wrote both under one name:
     // the .npy of the curve was overwritten and results.h5 held the name twice)

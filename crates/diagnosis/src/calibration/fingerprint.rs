@@ -77,26 +77,31 @@ impl GearboxFingerprint {
         if !same(self.module_m, actual.module_m) {
             return Err(mismatch("module_m", self.module_m, actual.module_m));
         }
-        if self.sensor.quantity != actual.sensor.quantity {
-            return Err(mismatch(
+        for (field, calibration, here) in [
+            (
                 "sensor.quantity",
                 &self.sensor.quantity,
                 &actual.sensor.quantity,
-            ));
-        }
-        if self.sensor.location != actual.sensor.location {
-            return Err(mismatch(
+            ),
+            (
                 "sensor.location",
                 &self.sensor.location,
                 &actual.sensor.location,
-            ));
+            ),
+        ] {
+            if calibration != here {
+                return Err(DiagnosisError::SensorMismatch {
+                    field: field.to_string(),
+                    calibration: calibration.clone(),
+                    actual: here.clone(),
+                });
+            }
         }
         if !same(self.sensor.sampling_rate_hz, actual.sensor.sampling_rate_hz) {
-            return Err(mismatch(
-                "sensor.sampling_rate_hz (resample the signal to the calibration's rate)",
-                self.sensor.sampling_rate_hz,
-                actual.sensor.sampling_rate_hz,
-            ));
+            return Err(DiagnosisError::SamplingRateMismatch {
+                calibration_hz: self.sensor.sampling_rate_hz,
+                actual_hz: actual.sensor.sampling_rate_hz,
+            });
         }
         Ok(())
     }

@@ -268,15 +268,34 @@ fn calibration_for_another_gearbox_is_rejected() {
     ));
     let own = fingerprint(99);
     assert!(cal.check_applicable(&own, 600.0).is_ok());
+    // another gauge and another rate on the same gearbox are told apart from
+    // another gearbox (they used to read "another gearbox" too)
+    let mut other_gauge = fingerprint(99);
+    other_gauge.sensor.location = "root of ring tooth 5".to_string();
+    let err = cal.check_applicable(&other_gauge, 600.0).unwrap_err();
+    assert!(
+        matches!(err, DiagnosisError::SensorMismatch { .. })
+            && err.to_string().contains("another sensor")
+            && err.to_string().contains("ring tooth 5")
+            && !err.to_string().contains("another gearbox"),
+        "{err}"
+    );
+    let mut other_rate = fingerprint(99);
+    other_rate.sensor.sampling_rate_hz = 8750.0;
+    let err = cal.check_applicable(&other_rate, 600.0).unwrap_err();
+    assert_eq!(
+        err,
+        DiagnosisError::SamplingRateMismatch {
+            calibration_hz: common::FS,
+            actual_hz: 8750.0
+        }
+    );
+    assert!(err.to_string().contains("resample"), "{err}");
     let err = cal.check_applicable(&own, 1200.0).unwrap_err();
     assert!(
         matches!(err, DiagnosisError::SpeedOutsideCalibration { .. }),
         "{err}"
     );
-    let mut other_rate = own.clone();
-    other_rate.sensor.sampling_rate_hz = 10_000.0;
-    let err = cal.check_applicable(&other_rate, 600.0).unwrap_err();
-    assert!(err.to_string().contains("sampling_rate_hz"), "{err}");
 }
 
 #[test]
@@ -297,6 +316,14 @@ fn json_round_trip_and_validation_on_load() {
     assert!(err.to_string().contains("format_version"), "{err}");
     let err = Calibration::from_json("{ not json").unwrap_err();
     assert!(matches!(err, DiagnosisError::Json { .. }), "{err}");
+    // a healthy mean of 0 (or a subnormal one) made every mean ratio NaN
+    // or infinite at diagnosis time, with an error that did not name it
+    for mean in [0.0, 5e-324, f64::NAN] {
+        let mut zero_mean = cal.clone();
+        zero_mean.baseline.mean = mean;
+        let err = zero_mean.validate().unwrap_err();
+        assert!(err.to_string().contains("baseline.mean"), "{mean}: {err}");
+    }
 }
 
 fn parts(count: usize, runs: &MergedRuns) -> Vec<CalibrationPart> {

@@ -26,7 +26,7 @@ pub enum ContactConfig {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct LumpedGeometryConfig {
-    /// Number of equally spaced planets.
+    /// Number of equally spaced planets, 1 to 32 (as `gearbox.planets`).
     pub planets: u32,
     /// Sun–planet operating pressure angle, degrees.
     pub sun_pressure_angle_deg: f64,
@@ -296,9 +296,9 @@ impl DynamicsConfig {
 impl LumpedGeometryConfig {
     fn check(&self, problems: &mut Vec<Problem>) {
         let mut checks = Checks::new("dynamics.lumped", problems);
-        if self.planets == 0 {
-            checks.fail("planets", 0, "must be >= 1");
-        }
+        // the same range as gearbox.planets: the model holds one planet
+        // per count, so a slip of digits must not reach it
+        checks.count("planets", self.planets as usize, 1, 32);
         for (field, value) in [
             ("sun_pressure_angle_deg", self.sun_pressure_angle_deg),
             ("ring_pressure_angle_deg", self.ring_pressure_angle_deg),

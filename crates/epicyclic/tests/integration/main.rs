@@ -7,5 +7,6 @@ mod common;
 mod diagnosis_signal;
 mod diagnosis_trends;
 mod model_sun_test;
+mod reader_fuzz;
 mod sun_fault_cycle_at_the_gauge;
 mod tooth_compliance_fe;

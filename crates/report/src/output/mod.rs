@@ -7,14 +7,20 @@
 //! runs; a run folder that exists is always complete.
 //!
 //! A run folder holds `summary.json`, one `.npy` per array, the same arrays
-//! gathered in `results.h5`, a `config.toml` echo and the figures (PNG +
-//! SVG). Whether an existing folder may be replaced is the caller's
-//! decision (the command line refuses it without `--overwrite`).
+//! gathered in `results.h5` (each dataset with its units, description,
+//! dimension names and, for a signal, sampling rate and time axis:
+//! [`ArrayInfo`]), a `config.toml` echo and the figures (PNG + SVG).
+//! `summary.json` ends with a manifest of every other file ([`manifest`]).
+//! Whether an existing folder may be replaced is the caller's decision
+//! (the command line refuses it without `--overwrite`).
 
+mod array_info;
 mod atomic;
 mod hdf5;
+pub mod manifest;
 mod npy;
 
+pub use array_info::{ArrayInfo, Sampling};
 pub use atomic::write_atomic;
 
 use crate::error::Error;
@@ -25,12 +31,24 @@ use std::path::{Path, PathBuf};
 #[derive(Debug, Clone)]
 enum ArrayData {
     Real(Vec<f64>),
+    Integer(Vec<i64>),
     Complex(Vec<f64>),
+}
+
+impl ArrayData {
+    /// NumPy's name of the element type, as in `.npy` and the manifest.
+    fn dtype(&self) -> &'static str {
+        match self {
+            ArrayData::Real(_) => "float64",
+            ArrayData::Integer(_) => "int64",
+            ArrayData::Complex(_) => "complex128",
+        }
+    }
 }
 
 #[derive(Debug, Clone)]
 struct StoredArray {
-    name: String,
+    info: ArrayInfo,
     shape: Vec<usize>,
     data: ArrayData,
 }
@@ -114,52 +132,77 @@ impl OutputDir {
         self.write_bytes(name, format!("{text}\n").as_bytes())
     }
 
-    /// Writes a real `f64` array (row-major, C order) as `NAME.npy` and keeps it
-    /// for `results.h5`.
+    /// Writes a real `f64` array (row-major, C order) described by `info`
+    /// as `NAME.npy` and keeps it for `results.h5`.
     pub fn write_array(
         &mut self,
-        name: &str,
+        info: ArrayInfo,
         shape: &[usize],
         data: &[f64],
     ) -> Result<PathBuf, Error> {
-        check_shape(name, shape, data.len())?;
-        self.check_new(name)?;
-        let path = self.write_bytes(&format!("{name}.npy"), &npy::encode_f64(shape, data))?;
-        self.arrays.push(StoredArray {
-            name: name.to_string(),
-            shape: shape.to_vec(),
-            data: ArrayData::Real(data.to_vec()),
-        });
-        Ok(path)
+        check_shape(&info.name, shape, data.len())?;
+        let bytes = npy::encode_f64(shape, data);
+        self.store(info, shape, ArrayData::Real(data.to_vec()), &bytes)
+    }
+
+    /// Writes an integer array (tooth numbers, nodal diameters, counts)
+    /// described by `info` as `NAME.npy` (`int64`) and keeps it for
+    /// `results.h5`.
+    pub fn write_integer_array(
+        &mut self,
+        info: ArrayInfo,
+        shape: &[usize],
+        data: &[i64],
+    ) -> Result<PathBuf, Error> {
+        check_shape(&info.name, shape, data.len())?;
+        let bytes = npy::encode_i64(shape, data);
+        self.store(info, shape, ArrayData::Integer(data.to_vec()), &bytes)
     }
 
     /// Writes a complex array given as interleaved (re, im) pairs as
-    /// `NAME.npy` (`complex128`); in `results.h5` it is stored as a real array
-    /// with a trailing dimension of 2.
+    /// `NAME.npy` (`complex128`); in `results.h5` it is a compound of two
+    /// `float64` fields `r` and `i`, which h5py reads as `complex128`.
     pub fn write_complex_array(
         &mut self,
-        name: &str,
+        info: ArrayInfo,
         shape: &[usize],
         interleaved: &[f64],
     ) -> Result<PathBuf, Error> {
-        self.check_new(name)?;
         let expected = 2 * shape.iter().product::<usize>();
         if interleaved.len() != expected {
             return Err(Error::Shape {
-                name: name.to_string(),
+                name: info.name.clone(),
                 shape: shape.to_vec(),
                 expected,
                 actual: interleaved.len(),
             });
         }
-        let path = self.write_bytes(
-            &format!("{name}.npy"),
-            &npy::encode_c128(shape, interleaved),
-        )?;
+        let bytes = npy::encode_c128(shape, interleaved);
+        self.store(
+            info,
+            shape,
+            ArrayData::Complex(interleaved.to_vec()),
+            &bytes,
+        )
+    }
+
+    /// Checks `info` against `shape`, writes the `.npy` bytes and keeps the
+    /// array for `results.h5`.
+    fn store(
+        &mut self,
+        info: ArrayInfo,
+        shape: &[usize],
+        data: ArrayData,
+        npy_bytes: &[u8],
+    ) -> Result<PathBuf, Error> {
+        check_name(&info.name)?;
+        self.check_new(&info.name)?;
+        info.check(shape)?;
+        let path = self.write_bytes(&format!("{}.npy", info.name), npy_bytes)?;
         self.arrays.push(StoredArray {
-            name: name.to_string(),
+            info,
             shape: shape.to_vec(),
-            data: ArrayData::Complex(interleaved.to_vec()),
+            data,
         });
         Ok(path)
     }
@@ -167,7 +210,7 @@ impl OutputDir {
     /// An error if an array of this name was written already: two arrays
     /// of one name would overwrite one `.npy` and duplicate an HDF5 dataset.
     fn check_new(&self, name: &str) -> Result<(), Error> {
-        if self.arrays.iter().any(|a| a.name == name) {
+        if self.arrays.iter().any(|a| a.info.name == name) {
             return Err(Error::DuplicateArray(name.to_string()));
         }
         Ok(())
@@ -179,15 +222,17 @@ impl OutputDir {
     }
 
     /// Writes `results.h5` with every array written so far and
-    /// `summary.json`, then puts the staged folder in place of the target
-    /// (a previous folder of that name is moved aside and removed); returns
-    /// the path of `summary.json` in the target.
+    /// `summary.json` (the summary's keys, then `files`: the manifest of
+    /// every other file of the folder), then puts the staged folder in place
+    /// of the target (a previous folder of that name is moved aside and
+    /// removed); returns the path of `summary.json` in the target.
     pub fn finish<T: Serialize>(mut self, summary: &T) -> Result<PathBuf, Error> {
         if !self.arrays.is_empty() {
             let bytes = hdf5::encode(&self.arrays)?;
             self.write_bytes("results.h5", &bytes)?;
         }
-        self.write_json("summary.json", summary)?;
+        let files = manifest::list(&self.staging, &self.arrays)?;
+        self.write_json("summary.json", &manifest::WithManifest { summary, files })?;
         let (parent, name) = parent_and_name(&self.root)?;
         let io = |path: &Path, source| Error::Io {
             path: path.to_path_buf(),

@@ -1,9 +1,20 @@
-//! NumPy `.npy` format version 1.0 encoder (little-endian `<f8` and `<c16`,
-//! C order), following the format description in NumPy's `numpy.lib.format`.
+//! NumPy `.npy` format version 1.0 encoder (little-endian `<f8`, `<i8` and
+//! `<c16`, C order), following the format description in NumPy's
+//! `numpy.lib.format`.
 
 /// Encodes a real array as `.npy` bytes.
 pub(super) fn encode_f64(shape: &[usize], data: &[f64]) -> Vec<u8> {
     let mut bytes = header("<f8", shape);
+    bytes.reserve(data.len() * 8);
+    for value in data {
+        bytes.extend_from_slice(&value.to_le_bytes());
+    }
+    bytes
+}
+
+/// Encodes an integer array as `.npy` bytes (`int64`).
+pub(super) fn encode_i64(shape: &[usize], data: &[i64]) -> Vec<u8> {
+    let mut bytes = header("<i8", shape);
     bytes.reserve(data.len() * 8);
     for value in data {
         bytes.extend_from_slice(&value.to_le_bytes());

@@ -2,6 +2,13 @@ use super::*;
 use ndarray::{Array1, Array2};
 use ndarray_npy::ReadNpyExt;
 
+/// A description of an array of `axes` dimensions for the tests.
+fn info(name: &str, axes: usize) -> ArrayInfo {
+    let dimensions: Vec<String> = (0..axes).map(|k| format!("axis_{k}")).collect();
+    let names: Vec<&str> = dimensions.iter().map(String::as_str).collect();
+    ArrayInfo::new(name, "1", format!("test array {name}")).dimensions(&names)
+}
+
 fn temp_dir() -> tempfile::TempDir {
     tempfile::tempdir().expect("temporary directory")
 }
@@ -11,8 +18,9 @@ fn npy_files_read_back_with_an_independent_reader() {
     let dir = temp_dir();
     let mut out = OutputDir::create(dir.path()).unwrap();
     let matrix: Vec<f64> = (0..6).map(|i| i as f64 * 0.5 - 1.0).collect();
-    out.write_array("matrix", &[2, 3], &matrix).unwrap();
-    out.write_array("vector", &[4], &[1.0, -2.0, 3.5, f64::MAX])
+    out.write_array(info("matrix", 2), &[2, 3], &matrix)
+        .unwrap();
+    out.write_array(info("vector", 1), &[4], &[1.0, -2.0, 3.5, f64::MAX])
         .unwrap();
     out.finish(&serde_json::json!({})).unwrap();
 
@@ -29,7 +37,7 @@ fn npy_files_read_back_with_an_independent_reader() {
 fn complex_npy_reads_back_as_complex128() {
     let dir = temp_dir();
     let mut out = OutputDir::create(dir.path()).unwrap();
-    out.write_complex_array("band", &[2], &[1.0, 2.0, -3.0, 0.25])
+    out.write_complex_array(info("band", 1), &[2], &[1.0, 2.0, -3.0, 0.25])
         .unwrap();
     out.finish(&serde_json::json!({})).unwrap();
     let file = std::fs::File::open(dir.path().join("band.npy")).unwrap();
@@ -41,8 +49,9 @@ fn complex_npy_reads_back_as_complex128() {
 fn finish_writes_results_h5_with_every_array_and_summary_last() {
     let dir = temp_dir();
     let mut out = OutputDir::create(dir.path()).unwrap();
-    out.write_array("a", &[3], &[1.0, 2.0, 3.0]).unwrap();
-    out.write_array("b", &[2, 2], &[4.0, 5.0, 6.0, 7.0])
+    out.write_array(info("a", 1), &[3], &[1.0, 2.0, 3.0])
+        .unwrap();
+    out.write_array(info("b", 2), &[2, 2], &[4.0, 5.0, 6.0, 7.0])
         .unwrap();
     out.finish(&serde_json::json!({"answer_m": 42.0})).unwrap();
 
@@ -68,14 +77,16 @@ fn finish_writes_results_h5_with_every_array_and_summary_last() {
 fn shape_mismatch_and_bad_names_are_errors() {
     let dir = temp_dir();
     let mut out = OutputDir::create(dir.path()).unwrap();
-    let err = out.write_array("x", &[2, 2], &[1.0]).unwrap_err();
+    let err = out.write_array(info("x", 2), &[2, 2], &[1.0]).unwrap_err();
     assert!(err.to_string().contains("needs 4 values, got 1"), "{err}");
     let err = out.write_bytes("../escape", b"").unwrap_err();
     assert!(matches!(err, Error::BadName(_)));
-    out.write_array("y", &[1], &[1.0]).unwrap();
-    let err = out.write_array("y", &[1], &[2.0]).unwrap_err();
+    out.write_array(info("y", 1), &[1], &[1.0]).unwrap();
+    let err = out.write_array(info("y", 1), &[1], &[2.0]).unwrap_err();
     assert!(matches!(err, Error::DuplicateArray(_)), "{err}");
-    let err = out.write_complex_array("y", &[1], &[2.0, 0.0]).unwrap_err();
+    let err = out
+        .write_complex_array(info("y", 1), &[1], &[2.0, 0.0])
+        .unwrap_err();
     assert!(matches!(err, Error::DuplicateArray(_)), "{err}");
 }
 
@@ -100,7 +111,7 @@ fn contents(folder: &std::path::Path) -> Vec<(String, Vec<u8>)> {
 fn complete_run(root: &std::path::Path, prefix: &str, arrays: usize) {
     let mut out = OutputDir::create(root).unwrap();
     for k in 0..arrays {
-        out.write_array(&format!("{prefix}_{k}"), &[2], &[k as f64, 1.0])
+        out.write_array(info(&format!("{prefix}_{k}"), 1), &[2], &[k as f64, 1.0])
             .unwrap();
     }
     out.finish(&serde_json::json!({ "run": prefix })).unwrap();
@@ -132,7 +143,7 @@ fn an_interrupted_run_leaves_the_previous_folder_as_it_was() {
     complete_run(&root, "first", 2);
     let before = contents(&root);
     let mut out = OutputDir::create(&root).unwrap();
-    out.write_array("second_0", &[1], &[7.0]).unwrap();
+    out.write_array(info("second_0", 1), &[1], &[7.0]).unwrap();
     // the process dies here: nothing runs after, not even the destructor
     std::mem::forget(out);
     assert_eq!(contents(&root), before);
@@ -163,7 +174,7 @@ fn a_folder_is_the_previous_complete_run_or_absent_wherever_a_run_stops() {
         let ending = rng.random_range(0..3);
         let mut out = OutputDir::create(&root).unwrap();
         for k in 0..stop_after {
-            out.write_array(&format!("new_{k}"), &[1], &[k as f64])
+            out.write_array(info(&format!("new_{k}"), 1), &[1], &[k as f64])
                 .unwrap();
         }
         let completed = match ending {
@@ -192,4 +203,152 @@ fn a_folder_is_the_previous_complete_run_or_absent_wherever_a_run_stops() {
             assert_eq!(now, previous, "case {case}: the folder changed");
         }
     }
+}
+
+#[test]
+fn every_dataset_carries_units_description_dimensions_and_sampling() {
+    // defect: results.h5 had no attributes at all
+    let dir = temp_dir();
+    let mut out = OutputDir::create(dir.path()).unwrap();
+    let time = ArrayInfo::new("time_s", "s", "sample instants")
+        .dimensions(&["time"])
+        .sampled(4.0, "time_s");
+    out.write_array(time, &[3], &[0.0, 0.25, 0.5]).unwrap();
+    let force = ArrayInfo::new("force_n", "N", "mesh force of each planet")
+        .dimensions(&["planet", "time"])
+        .sampled(4.0, "time_s");
+    out.write_array(force, &[2, 3], &[1.0; 6]).unwrap();
+    out.finish(&serde_json::json!({})).unwrap();
+
+    let h5 = hdf5_pure::File::open(dir.path().join("results.h5")).unwrap();
+    let attrs = h5.dataset("force_n").unwrap().attrs().unwrap();
+    let text = |key: &str| match &attrs[key] {
+        hdf5_pure::AttrValue::String(s) => s.clone(),
+        other => panic!("{key}: {other:?}"),
+    };
+    assert_eq!(text("units"), "N");
+    assert_eq!(text("description"), "mesh force of each planet");
+    assert_eq!(text("dimensions"), "planet,time");
+    assert_eq!(text("time_axis"), "time_s");
+    assert!(matches!(attrs["sampling_rate_hz"], hdf5_pure::AttrValue::F64(r) if r == 4.0));
+}
+
+#[test]
+fn integers_stay_integers_and_complex_is_one_element_type_in_both_files() {
+    // defects: tooth numbers were stored as float64; a complex array was
+    // complex128 in .npy but a real (n, 2) array in HDF5
+    let dir = temp_dir();
+    let mut out = OutputDir::create(dir.path()).unwrap();
+    out.write_integer_array(info("gauge_teeth", 1), &[3], &[1, 50, 100])
+        .unwrap();
+    out.write_complex_array(info("band", 1), &[2], &[1.0, 2.0, -3.0, 0.25])
+        .unwrap();
+    out.finish(&serde_json::json!({})).unwrap();
+
+    let file = std::fs::File::open(dir.path().join("gauge_teeth.npy")).unwrap();
+    let read = Array1::<i64>::read_npy(file).unwrap();
+    assert_eq!(read.to_vec(), vec![1, 50, 100]);
+    let h5 = hdf5_pure::File::open(dir.path().join("results.h5")).unwrap();
+    let teeth = h5.dataset("gauge_teeth").unwrap();
+    assert_eq!(teeth.dtype().unwrap(), hdf5_pure::DType::I64);
+    assert_eq!(teeth.read_i64().unwrap(), vec![1, 50, 100]);
+    let band = h5.dataset("band").unwrap();
+    assert_eq!(
+        band.shape().unwrap(),
+        vec![2],
+        "one element per complex value"
+    );
+    assert_eq!(
+        band.dtype().unwrap(),
+        hdf5_pure::DType::Compound(vec![
+            ("r".to_string(), hdf5_pure::DType::F64),
+            ("i".to_string(), hdf5_pure::DType::F64),
+        ])
+    );
+    let raw = band.read_raw().unwrap();
+    let values: Vec<f64> = raw
+        .chunks_exact(8)
+        .map(|b| f64::from_le_bytes(b.try_into().unwrap()))
+        .collect();
+    assert_eq!(values, vec![1.0, 2.0, -3.0, 0.25]);
+}
+
+/// CRC-32 of zlib (reflected polynomial 0xEDB88320, initial and final
+/// value 0xFFFFFFFF), bit by bit: the definition, independent of the
+/// table-driven implementation the manifest uses.
+fn crc32_bitwise(bytes: &[u8]) -> u32 {
+    let mut crc = 0xFFFF_FFFFu32;
+    for &byte in bytes {
+        crc ^= u32::from(byte);
+        for _ in 0..8 {
+            let mask = (crc & 1).wrapping_neg();
+            crc = (crc >> 1) ^ (0xEDB8_8320 & mask);
+        }
+    }
+    !crc
+}
+
+#[test]
+fn the_manifest_lists_every_file_with_its_size_checksum_and_array_description() {
+    // the check value of CRC-32/ISO-HDLC (Greg Cook's CRC catalogue)
+    assert_eq!(crc32_bitwise(b"123456789"), 0xCBF4_3926);
+    let dir = temp_dir();
+    let mut out = OutputDir::create(dir.path()).unwrap();
+    out.write_config_echo("[operating]\n").unwrap();
+    out.write_array(
+        ArrayInfo::new("strain", "1", "root strain")
+            .dimensions(&["gauge", "time"])
+            .sampled(8192.0, "time_s"),
+        &[1, 2],
+        &[1e-6, 2e-6],
+    )
+    .unwrap();
+    out.finish(&serde_json::json!({ "duration_s": 1.0 }))
+        .unwrap();
+
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("summary.json")).unwrap())
+            .unwrap();
+    assert_eq!(summary["duration_s"], 1.0, "the summary's own keys stay");
+    let files = summary["files"].as_array().unwrap();
+    let paths: Vec<&str> = files.iter().map(|f| f["path"].as_str().unwrap()).collect();
+    assert_eq!(paths, ["config.toml", "results.h5", "strain.npy"]);
+    for entry in files {
+        let bytes = std::fs::read(dir.path().join(entry["path"].as_str().unwrap())).unwrap();
+        assert_eq!(entry["size_bytes"], bytes.len());
+        assert_eq!(
+            entry["crc32"].as_str().unwrap(),
+            format!("{:08x}", crc32_bitwise(&bytes))
+        );
+    }
+    let strain = &files[2]["array"];
+    assert_eq!(strain["shape"], serde_json::json!([1, 2]));
+    assert_eq!(strain["dtype"], "float64");
+    assert_eq!(strain["units"], "1");
+    assert_eq!(strain["sampling"]["sampling_rate_hz"], 8192.0);
+}
+
+#[test]
+fn a_description_that_does_not_fit_its_array_is_refused() {
+    let dir = temp_dir();
+    let mut out = OutputDir::create(dir.path()).unwrap();
+    let too_few = ArrayInfo::new("a", "m", "a length").dimensions(&["gauge"]);
+    let err = out.write_array(too_few, &[2, 2], &[0.0; 4]).unwrap_err();
+    assert!(err.to_string().contains("names 1 dimensions"), "{err}");
+    let no_time = ArrayInfo::new("b", "m", "a length")
+        .dimensions(&["gauge"])
+        .sampled(10.0, "time_s");
+    let err = out.write_array(no_time, &[2], &[0.0; 2]).unwrap_err();
+    assert!(
+        err.to_string().contains("without a 'time' dimension"),
+        "{err}"
+    );
+    let bad_rate = ArrayInfo::new("c", "m", "a length")
+        .dimensions(&["time"])
+        .sampled(f64::NAN, "time_s");
+    let err = out.write_array(bad_rate, &[2], &[0.0; 2]).unwrap_err();
+    assert!(err.to_string().contains("sampling_rate_hz = NaN"), "{err}");
+    let undescribed = ArrayInfo::new("d", "m", " ").dimensions(&["time"]);
+    let err = out.write_array(undescribed, &[2], &[0.0; 2]).unwrap_err();
+    assert!(err.to_string().contains("has no description"), "{err}");
 }

@@ -2,6 +2,8 @@
 //! (row 0 at the top), a colour bar and an optional highlighted cell range —
 //! the layout of Antoni's kurtogram plot (levels vs frequency).
 
+use super::ticks::TickLabels;
+use super::title::draw_title;
 use super::{FONT_FAMILY, Figure};
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -96,19 +98,21 @@ impl Figure for Heatmap {
         // sit at row centres.
         let top = rows as f64 - 0.5;
         let centre = |row: usize| (rows - 1 - row) as f64;
-        let mut chart = ChartBuilder::on(&map_area)
-            .caption(&self.title, (FONT_FAMILY, 22))
-            .margin(15)
+        let map_body = draw_title(&map_area.margin(15, 15, 15, 15), &self.title, 22)?;
+        let mut chart = ChartBuilder::on(&map_body)
             .x_label_area_size(50)
             .y_label_area_size(70)
             .build_cartesian_2d(x0..x1, -0.5..top)
             .map_err(|e| e.to_string())?;
         let labels = self.row_labels.clone();
+        let x_ticks = TickLabels::new((x0, x1), false);
         chart
             .configure_mesh()
             .disable_mesh()
             .x_desc(&self.x_label)
             .y_desc(&self.y_label)
+            .x_labels(x_ticks.count)
+            .x_label_formatter(&|x: &f64| x_ticks.format(*x))
             .y_labels(rows + 1)
             .y_label_formatter(&move |y: &f64| {
                 let nearest = y.round();
@@ -169,10 +173,13 @@ impl Figure for Heatmap {
             .y_label_area_size(60)
             .build_cartesian_2d(0.0..1.0, v0..v1)
             .map_err(|e| e.to_string())?;
+        let value_ticks = TickLabels::new((v0, v1), false);
         bar.configure_mesh()
             .disable_mesh()
             .disable_x_axis()
             .y_desc(&self.value_label)
+            .y_labels(value_ticks.count)
+            .y_label_formatter(&|v: &f64| value_ticks.format(*v))
             .label_style((FONT_FAMILY, 13))
             .axis_desc_style((FONT_FAMILY, 15))
             .draw()

@@ -3,16 +3,26 @@
 //!
 //! A figure is any type implementing [`Figure`]; [`save_figure`] draws it on
 //! both backends and writes `STEM.png` and `STEM.svg` atomically.
+//!
+//! Every figure keeps its drawing inside its plotting frame, labels numeric
+//! axes with [`TickLabels`] (no ".0" on an axis of whole numbers) and
+//! breaks a title too wide for one line over two.
 
 mod font;
+mod geometry;
 mod heatmap;
+mod layout;
 mod line;
 mod mesh;
+mod ticks;
+mod title;
 
 pub use font::FONT_FAMILY;
 pub use heatmap::{Heatmap, HighlightedCells};
-pub use line::{LineChart, Series, VerticalMarker};
+pub use line::{LineChart, PointMarker, Series, VerticalMarker};
 pub use mesh::DeformedMeshFigure;
+pub use ticks::{TICK_COUNT, TickLabels, all_whole, number_label};
+pub use title::{with_config_operating_point, with_operating_point};
 
 use crate::error::Error;
 use crate::output::OutputDir;
@@ -71,5 +81,7 @@ fn encode_png(rgb: &[u8], size: (u32, u32)) -> Result<Vec<u8>, String> {
     Ok(bytes)
 }
 
+#[cfg(test)]
+pub(crate) mod svg_check;
 #[cfg(test)]
 mod tests;

@@ -8,7 +8,7 @@ mod npy;
 mod wav;
 
 pub use csv_file::read_csv_bytes;
-pub use npy::read_npy_bytes;
+pub use npy::{read_npy_bytes, read_npy_row};
 pub use wav::read_wav_bytes;
 
 use crate::error::SignalError;

@@ -51,12 +51,33 @@ fn dictionary_value<'a>(header: &'a str, key: &str) -> Option<&'a str> {
     Some(after)
 }
 
-/// Parses a `.npy` file and returns the chosen column as `f64`.
-pub fn read_npy_bytes(
-    bytes: &[u8],
-    column: &Column,
-    source: &str,
-) -> Result<LoadedSignal, SignalError> {
+/// A parsed `.npy` array of one or two dimensions over its raw data.
+struct NpyArray<'a> {
+    dtype: Dtype,
+    little: bool,
+    fortran: bool,
+    shape: Vec<usize>,
+    rows: usize,
+    columns: usize,
+    data: &'a [u8],
+}
+
+impl NpyArray<'_> {
+    /// Element (`row`, `column`) as `f64`.
+    fn element(&self, row: usize, column: usize) -> f64 {
+        let index = if self.fortran {
+            column * self.rows + row
+        } else {
+            row * self.columns + column
+        };
+        let size = self.dtype.size();
+        self.dtype
+            .decode(&self.data[index * size..(index + 1) * size], self.little)
+    }
+}
+
+/// Parses the header of a `.npy` file and checks that the data is complete.
+fn parse<'a>(bytes: &'a [u8], source: &str) -> Result<NpyArray<'a>, SignalError> {
     if bytes.len() < 10 || &bytes[..6] != b"\x93NUMPY" {
         return Err(read_error(source, "not a NumPy .npy file (bad magic)"));
     }
@@ -127,6 +148,40 @@ pub fn read_npy_bytes(
             ));
         }
     };
+    let size = dtype.size();
+    let needed = rows
+        .checked_mul(columns)
+        .and_then(|count| count.checked_mul(size))
+        .ok_or_else(|| read_error(source, format!("shape {shape:?} is too large")))?;
+    let data = &bytes[data_start..];
+    if data.len() < needed {
+        return Err(read_error(
+            source,
+            format!(
+                "data truncated: shape {shape:?} needs {needed} bytes, file has {}",
+                data.len()
+            ),
+        ));
+    }
+    Ok(NpyArray {
+        dtype,
+        little,
+        fortran,
+        shape,
+        rows,
+        columns,
+        data,
+    })
+}
+
+/// Parses a `.npy` file and returns the chosen column as `f64`.
+pub fn read_npy_bytes(
+    bytes: &[u8],
+    column: &Column,
+    source: &str,
+) -> Result<LoadedSignal, SignalError> {
+    let array = parse(bytes, source)?;
+    let (rows, columns, shape) = (array.rows, array.columns, &array.shape);
     if columns > rows && *column == Column::First {
         return Err(read_error(
             source,
@@ -156,33 +211,32 @@ pub fn read_npy_bytes(
             format!("0 <= column < {columns} (the array has {columns} columns)"),
         ));
     }
-    let size = dtype.size();
-    let needed = rows
-        .checked_mul(columns)
-        .and_then(|count| count.checked_mul(size))
-        .ok_or_else(|| read_error(source, format!("shape {shape:?} is too large")))?;
-    let data = &bytes[data_start..];
-    if data.len() < needed {
-        return Err(read_error(
-            source,
-            format!(
-                "data truncated: shape {shape:?} needs {needed} bytes, file has {}",
-                data.len()
-            ),
-        ));
-    }
-    let samples = (0..rows)
-        .map(|r| {
-            let element = if fortran {
-                chosen * rows + r
-            } else {
-                r * columns + chosen
-            };
-            dtype.decode(&data[element * size..(element + 1) * size], little)
-        })
-        .collect();
     Ok(LoadedSignal {
-        samples,
+        samples: (0..rows).map(|r| array.element(r, chosen)).collect(),
         sampling_rate_hz: None,
     })
+}
+
+/// Parses a `.npy` file of channels × samples (a run folder's
+/// `strain.npy`, one gauge per row) and returns row `row` as `f64`; a 1-D
+/// array is one row.
+pub fn read_npy_row(bytes: &[u8], row: usize, source: &str) -> Result<Vec<f64>, SignalError> {
+    let array = parse(bytes, source)?;
+    let (channels, length) = match array.shape.as_slice() {
+        [n] => (1, *n),
+        _ => (array.rows, array.columns),
+    };
+    if row >= channels {
+        return Err(SignalError::out_of_range(
+            "row",
+            row,
+            format!("0 <= row < {channels} (the array has {channels} rows)"),
+        ));
+    }
+    Ok((0..length)
+        .map(|k| match array.shape.as_slice() {
+            [_] => array.element(k, 0),
+            _ => array.element(row, k),
+        })
+        .collect())
 }
