@@ -3,5 +3,6 @@
 
 mod common;
 mod kurtogram_matlab;
+mod lempel_ziv;
 mod mfpt_bearings;
 mod properties;

@@ -1,6 +1,10 @@
-//! Shared helpers of the integration tests: locating and loading `testdata/`.
+//! Shared helpers of the integration tests: locating and loading `testdata/`,
+//! and the reference LZ76 counts ([`kaspar_schuster`], [`lz76_definition`]).
 
 #![allow(dead_code)]
+
+pub mod kaspar_schuster;
+pub mod lz76_definition;
 
 use epicyclic_signal::read::{Column, read_signal};
 use num_complex::Complex64;
