@@ -14,7 +14,7 @@ fn response(c: &mut Criterion) {
     let config = load(&ConfigSource::Preset("wind-testbench".to_string())).unwrap();
     let models = StiffnessModels::new(&config, None).unwrap();
     let kinematics = models.kinematics.clone();
-    let setup = RingSide::build(&config, loaded_flank(&kinematics)).unwrap();
+    let setup = RingSide::build(&config, loaded_flank(&kinematics), None).unwrap();
     eprintln!(
         "ring side: {} DOF, {} gauges, built in {:.2} s",
         setup.model.dof_count(),

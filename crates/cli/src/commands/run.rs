@@ -34,8 +34,8 @@ pub struct RunArgs {
     /// Transient method (sets ring.method): modal, modal-static (default) or direct.
     #[arg(long, value_parser = parse_method)]
     method: Option<TransientMethod>,
-    /// Do not read or write the on-disk dynamics cache (`.epicyclic-cache`
-    /// beside the run folder).
+    /// Do not read or write the on-disk cache of the dynamics and the ring
+    /// modes (`.epicyclic-cache` beside the run folder).
     #[arg(long)]
     no_cache: bool,
     #[command(flatten)]

@@ -122,4 +122,23 @@ fn a_second_run_with_other_gauges_reuses_the_dynamics_from_disk() {
     };
     let (a, b) = (strain(&first), strain(&second));
     assert!((a - b).abs() <= 1e-12 * a.abs(), "{a} vs {b}");
+    // the ring modes are kept beside the dynamics
+    let cached: Vec<String> = std::fs::read_dir(dir.path().join(".epicyclic-cache"))
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    assert!(cached.iter().any(|n| n.starts_with("modes-")), "{cached:?}");
+    // one gauge is "1 gauge" (defect: "1 gauges")
+    let text = epicyclic(&[
+        "run",
+        "--duration-s",
+        "0.01",
+        "--gauges",
+        "2",
+        "--quiet",
+        "--out",
+        dir.path().join("third").to_str().unwrap(),
+    ]);
+    let stdout = String::from_utf8_lossy(&text.stdout);
+    assert!(stdout.starts_with("1 gauge; largest"), "{stdout}");
 }

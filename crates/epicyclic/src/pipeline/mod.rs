@@ -3,7 +3,7 @@
 //! ([`stiffness`]) → lumped dynamics ([`dynamics`]) → ring-mesh forces
 //! ([`forces`]) → ring tooth-root strain ([`strain`]), with per-stage
 //! caching keyed on the configuration sections each stage reads
-//! ([`cache`]; the dynamics also on disk, [`disk_cache`]; the ring side,
+//! ([`cache`]; the dynamics and the ring modes also on disk, [`disk_cache`]; the ring side,
 //! which no operating point changes, in a cache a sweep's pipelines share,
 //! [`shared_cache`]).
 
@@ -21,7 +21,7 @@ pub mod strain;
 
 pub use disk_cache::DiskCache;
 pub use forces::RingMeshForces;
-pub use ring_side::RingSide;
+pub use ring_side::{RingSide, modes_key};
 pub use run::{DynamicsSource, Pipeline, RingCache, RunOutcome, StageTimings};
 pub use shared_cache::SharedCache;
 pub use sharing::LoadSharing;

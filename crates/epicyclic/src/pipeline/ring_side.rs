@@ -13,6 +13,8 @@
 //! and the time grid, and the rotation sense only through the loaded flank
 //! ([`crate::model::loaded_flank`]), which is part of what defines a setup.
 
+use super::cache::key_of;
+use super::disk_cache::DiskCache;
 use crate::config::Config;
 use crate::config::ring::DampingModel;
 use crate::error::Error;
@@ -27,7 +29,25 @@ use epicyclic_ring::linalg::SparseCholesky;
 use epicyclic_ring::mesh::{FlankSide, ToothedRingMesh};
 use epicyclic_ring::moving_load::MovingLoadMap;
 use epicyclic_ring::transient::{Damping, ModalTransient, TransientMethod};
+use epicyclic_stiffness::CrackedGear;
 use std::time::Instant;
+
+/// What the ring's modes depend on: the finite element model (`[gearbox]`,
+/// `[material]`, `[ring]`, a ring crack) and the mode count, not the
+/// gauges, the loaded flank, the operating point or a sun or planet crack.
+pub fn modes_key(config: &Config) -> u64 {
+    let ring_crack = config
+        .crack
+        .as_ref()
+        .filter(|crack| crack.gear == CrackedGear::Ring);
+    key_of(&(
+        "modes",
+        &config.gearbox,
+        &config.material,
+        &config.ring,
+        ring_crack,
+    ))
+}
 
 /// Everything on the ring side of a run that does not depend on the loads.
 #[derive(Debug, Clone)]
@@ -64,8 +84,14 @@ impl RingSide {
     /// Builds the ring side for `config` with the planets loading
     /// `loaded_flank`: the `[ring]` model with the seam of a ring crack,
     /// `[gearbox]` for the train, the `[sensor]` gauges, and the `[ring]`
-    /// modes, damping and method.
-    pub fn build(config: &Config, loaded_flank: FlankSide) -> Result<Self, Error> {
+    /// modes, damping and method. The modes come from `modes_cache` when it
+    /// holds them for this model ([`modes_key`]; exactly the bits a fresh
+    /// solve gives) and are stored there after a solve.
+    pub fn build(
+        config: &Config,
+        loaded_flank: FlankSide,
+        modes_cache: Option<&DiskCache>,
+    ) -> Result<Self, Error> {
         let started = Instant::now();
         let ring_config = &config.ring;
         let train = config.gearbox("the end-to-end run")?.train()?;
@@ -80,12 +106,31 @@ impl RingSide {
             ));
         };
         let mode_count = ring_config.modes.min(model.dof_count());
-        let modes = lowest_modes(
-            &model.system.stiffness,
-            &model.system.mass,
-            mode_count,
-            &LanczosOptions::default(),
-        )?;
+        let key = modes_key(config);
+        let cached = modes_cache
+            .and_then(|cache| cache.load::<EigenPairs>(key))
+            .filter(|modes| {
+                modes.eigenvalues.len() == mode_count
+                    && modes
+                        .vectors
+                        .iter()
+                        .all(|v| v.len() == model.system.stiffness.n)
+            });
+        let modes = match cached {
+            Some(modes) => modes,
+            None => {
+                let modes = lowest_modes(
+                    &model.system.stiffness,
+                    &model.system.mass,
+                    mode_count,
+                    &LanczosOptions::default(),
+                )?;
+                if let Some(cache) = modes_cache {
+                    cache.store(key, &modes)?;
+                }
+                modes
+            }
+        };
         let gauges = place_gauges(&config.sensor, &ring, &model, &gauge_teeth)?;
         let load_map = MovingLoadMap::new(&ring, loaded_flank)?;
         let stiffness_factor = model.factor_stiffness()?;

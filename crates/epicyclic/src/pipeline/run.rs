@@ -220,8 +220,9 @@ impl Pipeline {
         timings: &mut StageTimings,
     ) -> Result<Arc<RingSide>, Error> {
         let flank = loaded_flank(kinematics);
+        let disk = self.disk.clone();
         let (side, hit) = self.ring.get_or_try(ring_key(config, flank), || {
-            let side = RingSide::build(config, flank)?;
+            let side = RingSide::build(config, flank, disk.as_ref())?;
             timings.ring_modes = side.build_time_s;
             Ok::<_, Error>(side)
         })?;

@@ -6,6 +6,7 @@
 use super::*;
 use crate::config::{Config, ConfigSource, CrackConfig, GaugeSelection, load};
 use epicyclic_gear::{Kinematics, Member};
+use epicyclic_ring::eigen::EigenPairs;
 use epicyclic_ring::mesh::FlankSide;
 use epicyclic_ring::transient::TransientMethod;
 use epicyclic_stiffness::CrackedGear;
@@ -540,23 +541,41 @@ fn experimental_condition_gives_tens_of_microstrain() {
 }
 
 #[test]
-fn gauge_list_changes_reuse_the_dynamics_in_memory_and_on_disk() {
+fn gauge_list_changes_reuse_the_dynamics_and_the_ring_modes_in_memory_and_on_disk() {
     let dir = tempfile::tempdir().unwrap();
+    let cache = DiskCache::new(dir.path());
     let mut config = preset("wind-testbench");
     config.operating.as_mut().unwrap().duration_s = 0.01;
-    let mut first = Pipeline::with_disk_cache(DiskCache::new(dir.path()));
+    let mut first = Pipeline::with_disk_cache(cache.clone());
     let a = first.run(&config, &no_progress).unwrap();
     assert_eq!(a.dynamics_source, DynamicsSource::Computed);
+    let stored: EigenPairs = cache
+        .load(modes_key(&config))
+        .expect("the modes are stored");
+    assert_eq!(stored, a.ring.modes);
     config.sensor.gauges = GaugeSelection::Teeth(vec![1, 5, 11]);
     let b = first.run(&config, &no_progress).unwrap();
     assert_eq!(b.dynamics_source, DynamicsSource::MemoryCache);
     assert_eq!(first.cache_hits().0, 1);
     assert_eq!(b.timings.dynamics, 0.0);
-    let mut second = Pipeline::with_disk_cache(DiskCache::new(dir.path()));
+    let mut second = Pipeline::with_disk_cache(cache.clone());
     let c = second.run(&config, &no_progress).unwrap();
     assert_eq!(c.dynamics_source, DynamicsSource::DiskCache);
     assert_eq!(c.forces, a.forces, "the disk cache gives the same bits");
     assert_eq!(c.strain.strain, b.strain.strain);
+    // the cached modes give the bits of a run that solves for them itself
+    let fresh = Pipeline::default().run(&config, &no_progress).unwrap();
+    assert_eq!(strain_bits(&fresh.strain), strain_bits(&c.strain));
+    // and they are what a run reads: a stored record changed on purpose
+    // comes back in the next ring side
+    let mut altered = stored.clone();
+    altered.eigenvalues.iter_mut().for_each(|l| *l *= 4.0);
+    cache.store(modes_key(&config), &altered).unwrap();
+    config.sensor.gauges = GaugeSelection::Teeth(vec![2]);
+    let d = Pipeline::with_disk_cache(cache)
+        .run(&config, &no_progress)
+        .unwrap();
+    assert_eq!(d.ring.modes.eigenvalues, altered.eigenvalues);
 }
 
 /// The strain histories of `run` as bits, so that equal means bit-identical.
@@ -632,7 +651,7 @@ fn the_reverse_rotation_sense_builds_a_ring_side_for_the_other_flank() {
     // the contacts of the reverse sense lie on the right flanks
     let contacts = right.contacts(&reverse, 0, 0.0);
     assert!(!contacts.is_empty());
-    let fresh = RingSide::build(&reverse_config, FlankSide::Right).unwrap();
+    let fresh = RingSide::build(&reverse_config, FlankSide::Right, None).unwrap();
     assert_eq!(fresh.contact_geometry.flank(), FlankSide::Right);
     assert_eq!(fresh.contacts(&reverse, 0, 0.0), contacts);
     let sharing = sharing_of(&reverse_config);
