@@ -72,7 +72,7 @@ def main() -> None:
         peer_seconds.append(time.perf_counter() - start)
         peer_cpu.append(time.process_time() - start_cpu)
         for threads in settings:
-            matrix_path = f"{work}/ours_{threads}.npy"
+            matrix_path = f"{work}/ours_{threads}.f64"
             seconds, cpu, reports[threads] = run_ours(ours, signal_path, matrix_path, threads)
             ours_seconds[threads].append(seconds)
             ours_cpu[threads].append(cpu)
@@ -86,7 +86,8 @@ def main() -> None:
     agree = True
     for threads, label in settings.items():
         report = reports[threads]
-        difference = float(np.max(np.abs(np.load(matrices[threads]) - k_peer)))
+        ours_matrix = np.fromfile(matrices[threads], "<f8").reshape(report["rows"], report["columns"])
+        difference = float(np.max(np.abs(ours_matrix - k_peer)))
         same_optimum = (report["row"], report["column"]) == (info["row"], info["col"])
         agree = agree and difference < 1e-9 and same_optimum
         wall, cpu = min(ours_seconds[threads]), min(ours_cpu[threads])

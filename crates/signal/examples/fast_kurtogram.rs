@@ -1,12 +1,12 @@
 //! Fast kurtogram of a signal file, for scripting and timing:
-//! `fast_kurtogram INPUT.npy FS_HZ NLEVEL keep-mean|remove-mean [MATRIX_OUT.npy]`.
-//! Prints the optimum and the compute time (file reading excluded) as JSON;
-//! writes the matrix as a float64 `.npy` when an output path is given.
+//! `fast_kurtogram INPUT.npy FS_HZ NLEVEL keep-mean|remove-mean [MATRIX_OUT.f64]`.
+//! Prints the optimum, the matrix shape and the compute time (file reading
+//! excluded) as JSON; writes the matrix as raw little-endian float64 in row
+//! order when an output path is given (NumPy:
+//! `np.fromfile(path, "<f8").reshape(rows, columns)`).
 
 use epicyclic_signal::read::{Column, read_signal};
 use epicyclic_signal::{FastKurtogram, KurtogramOptions};
-use ndarray::Array2;
-use ndarray_npy::WriteNpyExt;
 use std::time::Instant;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -35,20 +35,23 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let seconds = start.elapsed().as_secs_f64();
     let optimum = kurtogram.optimum;
     println!(
-        "{{\"seconds\": {seconds}, \"kmax\": {}, \"level\": {}, \"center_frequency_hz\": {}, \"bandwidth_hz\": {}, \"row\": {}, \"column\": {}}}",
+        "{{\"seconds\": {seconds}, \"kmax\": {}, \"level\": {}, \"center_frequency_hz\": {}, \"bandwidth_hz\": {}, \"row\": {}, \"column\": {}, \"rows\": {}, \"columns\": {}}}",
         optimum.kmax,
         optimum.band.level,
         optimum.band.center_frequency_hz,
         optimum.band.bandwidth_hz,
         optimum.band.row,
-        optimum.column
+        optimum.column,
+        kurtogram.rows(),
+        kurtogram.columns()
     );
     if let Some(path) = args.get(5) {
-        let matrix = Array2::from_shape_vec(
-            (kurtogram.rows(), kurtogram.columns()),
-            kurtogram.matrix.clone(),
-        )?;
-        matrix.write_npy(std::fs::File::create(path)?)?;
+        let bytes: Vec<u8> = kurtogram
+            .matrix
+            .iter()
+            .flat_map(|v| v.to_le_bytes())
+            .collect();
+        std::fs::write(path, bytes)?;
     }
     Ok(())
 }

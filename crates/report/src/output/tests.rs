@@ -1,12 +1,26 @@
 use super::*;
-use ndarray::{Array1, Array2};
-use ndarray_npy::ReadNpyExt;
+use epicyclic_signal::read::{Column, read_npy_bytes, read_npy_row};
 
 /// A description of an array of `axes` dimensions for the tests.
 fn info(name: &str, axes: usize) -> ArrayInfo {
     let dimensions: Vec<String> = (0..axes).map(|k| format!("axis_{k}")).collect();
     let names: Vec<&str> = dimensions.iter().map(String::as_str).collect();
     ArrayInfo::new(name, "1", format!("test array {name}")).dimensions(&names)
+}
+
+/// The bytes of `name` in the run folder `dir`.
+fn bytes_of(dir: &tempfile::TempDir, name: &str) -> Vec<u8> {
+    std::fs::read(dir.path().join(name)).unwrap()
+}
+
+/// The header dictionary of a `.npy` version 1.0 file (NumPy's
+/// `numpy.lib.format`: magic, version, little-endian u16 length, text) and
+/// the data after it.
+fn npy_parts(bytes: &[u8]) -> (String, &[u8]) {
+    assert_eq!(&bytes[..8], b"\x93NUMPY\x01\x00");
+    let length = u16::from_le_bytes([bytes[8], bytes[9]]) as usize;
+    let header = String::from_utf8(bytes[10..10 + length].to_vec()).unwrap();
+    (header, &bytes[10 + length..])
 }
 
 fn temp_dir() -> tempfile::TempDir {
@@ -24,13 +38,16 @@ fn npy_files_read_back_with_an_independent_reader() {
         .unwrap();
     out.finish(&serde_json::json!({})).unwrap();
 
-    let file = std::fs::File::open(dir.path().join("matrix.npy")).unwrap();
-    let read = Array2::<f64>::read_npy(file).unwrap();
-    assert_eq!(read.shape(), &[2, 3]);
-    assert_eq!(read[[1, 2]], matrix[5]);
-    let file = std::fs::File::open(dir.path().join("vector.npy")).unwrap();
-    let read = Array1::<f64>::read_npy(file).unwrap();
-    assert_eq!(read.to_vec(), vec![1.0, -2.0, 3.5, f64::MAX]);
+    // read by the signal crate's .npy reader, written independently of
+    // this encoder
+    let bytes = bytes_of(&dir, "matrix.npy");
+    assert!(npy_parts(&bytes).0.contains("'shape': (2, 3)"));
+    assert_eq!(read_npy_row(&bytes, 1, "matrix").unwrap(), matrix[3..]);
+    let column = read_npy_bytes(&bytes, &Column::Index(2), "matrix").unwrap();
+    assert_eq!(column.samples, vec![matrix[2], matrix[5]]);
+    let bytes = bytes_of(&dir, "vector.npy");
+    let read = read_npy_bytes(&bytes, &Column::First, "vector").unwrap();
+    assert_eq!(read.samples, vec![1.0, -2.0, 3.5, f64::MAX]);
 }
 
 #[test]
@@ -40,9 +57,17 @@ fn complex_npy_reads_back_as_complex128() {
     out.write_complex_array(info("band", 1), &[2], &[1.0, 2.0, -3.0, 0.25])
         .unwrap();
     out.finish(&serde_json::json!({})).unwrap();
-    let file = std::fs::File::open(dir.path().join("band.npy")).unwrap();
-    let read = Array1::<num_complex::Complex64>::read_npy(file).unwrap();
-    assert_eq!(read[1], num_complex::Complex64::new(-3.0, 0.25));
+    let bytes = bytes_of(&dir, "band.npy");
+    let (header, data) = npy_parts(&bytes);
+    assert!(
+        header.contains("'descr': '<c16'") && header.contains("'shape': (2,)"),
+        "{header}"
+    );
+    let values: Vec<f64> = data
+        .chunks_exact(8)
+        .map(|b| f64::from_le_bytes(b.try_into().unwrap()))
+        .collect();
+    assert_eq!(values, vec![1.0, 2.0, -3.0, 0.25], "(re, im) pairs");
 }
 
 #[test]
@@ -245,9 +270,10 @@ fn integers_stay_integers_and_complex_is_one_element_type_in_both_files() {
         .unwrap();
     out.finish(&serde_json::json!({})).unwrap();
 
-    let file = std::fs::File::open(dir.path().join("gauge_teeth.npy")).unwrap();
-    let read = Array1::<i64>::read_npy(file).unwrap();
-    assert_eq!(read.to_vec(), vec![1, 50, 100]);
+    let bytes = bytes_of(&dir, "gauge_teeth.npy");
+    assert!(npy_parts(&bytes).0.contains("'descr': '<i8'"));
+    let read = read_npy_bytes(&bytes, &Column::First, "gauge_teeth").unwrap();
+    assert_eq!(read.samples, vec![1.0, 50.0, 100.0]);
     let h5 = hdf5_pure::File::open(dir.path().join("results.h5")).unwrap();
     let teeth = h5.dataset("gauge_teeth").unwrap();
     assert_eq!(teeth.dtype().unwrap(), hdf5_pure::DType::I64);
