@@ -36,11 +36,12 @@ fn read_file(folder: &Path, name: &str) -> Result<(PathBuf, Vec<u8>), Error> {
     Ok((path, bytes))
 }
 
-/// The strain of the gauge at ring tooth `gauge_tooth` in the run folder
-/// `folder`, sampled at the rate its `time_s.npy` gives, with the run's
-/// configuration. A folder that is not a complete run, or a tooth the run
-/// did not gauge, is an error naming what is there.
-pub fn read_run_gauge(folder: &Path, gauge_tooth: usize) -> Result<RunGaugeSignal, Error> {
+/// The strain of the gauge at ring tooth `gauge_tooth` (the run's first
+/// gauge when `None`) in the run folder `folder`, sampled at the rate its
+/// `time_s.npy` gives, with the run's configuration. A folder that is not a
+/// complete run, or a tooth the run did not gauge, is an error naming what
+/// is there.
+pub fn read_run_gauge(folder: &Path, gauge_tooth: Option<usize>) -> Result<RunGaugeSignal, Error> {
     if !is_run_folder(folder) {
         return Err(Error::invalid(
             "input",
@@ -59,6 +60,7 @@ pub fn read_run_gauge(folder: &Path, gauge_tooth: usize) -> Result<RunGaugeSigna
     .iter()
     .map(|&t| t as usize)
     .collect();
+    let gauge_tooth = gauge_tooth.or(teeth.first().copied()).unwrap_or(0);
     let row = teeth
         .iter()
         .position(|&t| t == gauge_tooth)

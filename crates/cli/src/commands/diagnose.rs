@@ -12,7 +12,6 @@ use super::kurtogram::{InputArgs, print_summary};
 use anyhow::{Context, anyhow};
 use clap::Args as ClapArgs;
 use epicyclic::diagnosis::{diagnose_signal, embedded_calibration, read_calibration};
-use epicyclic::run_folder::{is_run_folder, read_run_gauge};
 use epicyclic_report::diagnosis::write_diagnosis;
 
 /// Options of `epicyclic diagnose`.
@@ -29,10 +28,6 @@ pub struct DiagnoseArgs {
     /// Calibration file (`epicyclic calibrate`); default: the preset's embedded one.
     #[arg(long)]
     calibration: Option<std::path::PathBuf>,
-    /// 1-based ring tooth whose root space carries the gauge (for a run
-    /// folder: which of its gauges to diagnose).
-    #[arg(long, default_value_t = 1)]
-    gauge_tooth: usize,
     #[command(flatten)]
     out: OutDir,
     #[command(flatten)]
@@ -44,24 +39,10 @@ pub fn run(args: DiagnoseArgs, global: &Global) -> anyhow::Result<()> {
     if let Some(out) = &args.out.out {
         global.check_run_folder(out)?;
     }
-    let run = if is_run_folder(&args.input.input) {
-        if args.input.fs.is_some() || args.input.column.is_some() {
-            return Err(anyhow!(
-                "--input {} is a run folder: its sampling rate comes from its time_s.npy and \
-                 the gauge is chosen with --gauge-tooth; leave --fs and --column out",
-                args.input.input.display()
-            ));
-        }
-        Some(
-            read_run_gauge(&args.input.input, args.gauge_tooth)
-                .map_err(|e| naming_flags(e, &vec![("--gauge-tooth", "gauge_tooth")]))
-                .with_context(|| {
-                    format!("reading the run folder {}", args.input.input.display())
-                })?,
-        )
-    } else {
-        None
-    };
+    let run = args.input.run_gauge()?;
+    let gauge_tooth = run
+        .as_ref()
+        .map_or(args.input.gauge_tooth.unwrap_or(1), |r| r.gauge_tooth);
     let explicit_gearbox = args.source.preset.is_some() || args.source.config.is_some();
     let config = match &run {
         Some(run) if !explicit_gearbox => run.config.healthy(),
@@ -108,7 +89,7 @@ pub fn run(args: DiagnoseArgs, global: &Global) -> anyhow::Result<()> {
         &input.samples,
         input.sampling_rate_hz,
         speed_rpm,
-        args.gauge_tooth,
+        gauge_tooth,
         &announce,
     )
     .map_err(|e| {

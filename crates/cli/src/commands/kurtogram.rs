@@ -6,6 +6,7 @@ use super::Global;
 use super::common::naming_flags;
 use anyhow::Context;
 use clap::Args as ClapArgs;
+use epicyclic::run_folder::{RunGaugeSignal, is_run_folder, read_run_gauge};
 use epicyclic::signal_analysis::{
     Column, KurtogramSettings, SignalInput, kurtogram, load_signal, read_samples,
 };
@@ -65,7 +66,9 @@ pub fn run(args: KurtogramArgs, global: &Global) -> anyhow::Result<()> {
 /// Where the signal comes from.
 #[derive(Debug, ClapArgs)]
 pub struct InputArgs {
-    /// Signal file: .npy (float64/32, int16/32; 1-D or 2-D), .csv or .wav.
+    /// Signal file: .npy (float64/32, int16/32; 1-D or 2-D), .csv or .wav;
+    /// or a run folder of `epicyclic run` (one gauge's strain at the run's
+    /// rate).
     #[arg(long)]
     pub input: PathBuf,
     /// Sampling rate, Hz (required unless the file or a STEM.json sidecar has one).
@@ -74,6 +77,11 @@ pub struct InputArgs {
     /// Column of a 2-D .npy / CSV (index or header name) or WAV channel.
     #[arg(long)]
     pub column: Option<String>,
+    /// 1-based ring tooth whose root space carries the gauge: for a run
+    /// folder, which of its gauges to read (default: its first); for
+    /// `diagnose` of a signal file, where the gauge sits (default 1).
+    #[arg(long)]
+    pub gauge_tooth: Option<usize>,
 }
 
 impl InputArgs {
@@ -87,8 +95,31 @@ impl InputArgs {
         }
     }
 
-    /// Loads the signal with its sampling rate (required).
+    /// The gauge of a run folder given as `--input`, with the run's
+    /// configuration; `None` for a signal file.
+    pub fn run_gauge(&self) -> anyhow::Result<Option<RunGaugeSignal>> {
+        if !is_run_folder(&self.input) {
+            return Ok(None);
+        }
+        if self.fs.is_some() || self.column.is_some() {
+            return Err(anyhow::anyhow!(
+                "--input {} is a run folder: its sampling rate comes from its time_s.npy and \
+                 the gauge is chosen with --gauge-tooth; leave --fs and --column out",
+                self.input.display()
+            ));
+        }
+        read_run_gauge(&self.input, self.gauge_tooth)
+            .map(Some)
+            .map_err(|e| naming_flags(e, &vec![("--gauge-tooth", "gauge_tooth")]))
+            .with_context(|| format!("reading the run folder {}", self.input.display()))
+    }
+
+    /// Loads the signal with its sampling rate (required): a signal file,
+    /// or one gauge of a run folder.
     pub fn load(&self) -> anyhow::Result<SignalInput> {
+        if let Some(run) = self.run_gauge()? {
+            return Ok(run.input);
+        }
         load_signal(&self.input, &self.column(), self.fs)
             .map_err(|e| naming_flags(e, &vec![("--fs", "sampling_rate_hz")]))
             .with_context(|| format!("reading {}", self.input.display()))
@@ -96,6 +127,9 @@ impl InputArgs {
 
     /// Loads the samples; the sampling rate only if known.
     pub fn load_samples(&self) -> anyhow::Result<(Vec<f64>, Option<f64>)> {
+        if let Some(run) = self.run_gauge()? {
+            return Ok((run.input.samples, Some(run.input.sampling_rate_hz)));
+        }
         match load_signal(&self.input, &self.column(), self.fs) {
             Ok(input) => Ok((input.samples, Some(input.sampling_rate_hz))),
             Err(epicyclic::Error::Invalid { field, .. }) if field == "sampling_rate_hz" => {

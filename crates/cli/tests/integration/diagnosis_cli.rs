@@ -315,4 +315,15 @@ fn a_run_folder_goes_straight_into_diagnose() {
     );
     let message = failure(&["diagnose", "--input", run.to_str().unwrap(), "--fs", "8192"]);
     assert!(message.contains("leave --fs and --column out"), "{message}");
+    // every signal command reads a run folder the same way
+    let indicators = json_of(&epicyclic(&[
+        "indicators",
+        "--input",
+        run.to_str().unwrap(),
+        "--gauge-tooth",
+        "2",
+        "--json",
+    ]));
+    assert_eq!(indicators["samples"], 17_501, "2 s at 8750 Hz");
+    assert_eq!(indicators["sampling_rate_hz"], 8750.0);
 }
