@@ -26,6 +26,7 @@ pub mod diagnosis;
 pub mod dynamics;
 pub mod error;
 pub mod info_text;
+pub mod matrix_market;
 pub mod output;
 pub mod plot;
 pub mod ring;

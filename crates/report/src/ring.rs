@@ -1,9 +1,11 @@
 //! The run folders of the ring finite element model on its own: its modes
 //! (`epicyclic ring-modes`: frequencies, nodal diameters, mode shapes as
-//! VTK) and a static tooth load (`epicyclic ring-static`: displacement,
+//! VTK, and on request the stiffness and mass matrices as Matrix Market
+//! files) and a static tooth load (`epicyclic ring-static`: displacement,
 //! gauge strains, VTK and the deformed-mesh figure).
 
 use crate::error::Error;
+use crate::matrix_market;
 use crate::output::{ArrayInfo, OutputDir};
 use crate::plot::{DeformedMeshFigure, save_figure};
 use epicyclic::config::Config;
@@ -17,11 +19,14 @@ use std::path::Path;
 const VTK_MODE_SHAPES: usize = 10;
 
 /// Writes `frequencies_hz.npy`, `nodal_diameters.npy`, `mode_shapes.vtu`
-/// (the first ten modes) and `summary.json` of `analysis` into `out`.
+/// (the first ten modes) and `summary.json` of `analysis` into `out`; with
+/// `export_matrices` also `stiffness.mtx` and `mass.mtx`, the matrices the
+/// eigensolver was given.
 pub fn write_ring_modes(
     config: &Config,
     analysis: &RingModeAnalysis,
     out: &Path,
+    export_matrices: bool,
 ) -> Result<(), Error> {
     let modes = &analysis.modes;
     let model = &analysis.elements.model;
@@ -65,7 +70,32 @@ pub fn write_ring_modes(
         "mode_shapes.vtu",
         vtu_string(&model.mesh, &fields).as_bytes(),
     )?;
+    if export_matrices {
+        write_system_matrices(&dir, model)?;
+    }
     dir.finish(&analysis.summary)?;
+    Ok(())
+}
+
+/// Writes the stiffness K (N/m) and consistent mass M (kg) of `model` on
+/// its free degrees of freedom (supports applied: their springs are in K,
+/// their fixed DOFs removed), as the eigensolver takes them, as the Matrix
+/// Market files `stiffness.mtx` and `mass.mtx` of `dir`.
+fn write_system_matrices(dir: &OutputDir, model: &RingModel) -> Result<(), Error> {
+    let system = &model.system;
+    let numbering = format!(
+        "on the {} free DOFs of {} nodes: equations in node order, x then y, \
+         fixed DOFs skipped",
+        system.dofs.free_count,
+        model.mesh.nodes.len()
+    );
+    for (name, matrix, what) in [
+        ("stiffness.mtx", &system.stiffness, "stiffness K, N/m"),
+        ("mass.mtx", &system.mass, "consistent mass M, kg"),
+    ] {
+        let comment = format!("ring finite element model: {what},\n{numbering}");
+        matrix_market::write_symmetric(dir, name, matrix, &comment)?;
+    }
     Ok(())
 }
 

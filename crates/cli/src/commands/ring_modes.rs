@@ -24,6 +24,11 @@ pub struct RingModesArgs {
     plain_ring: Option<String>,
     #[command(flatten)]
     ring: RingModelOptions,
+    /// Also write the stiffness K and mass M on the free DOFs (supports
+    /// applied), as the eigensolver takes them, as the Matrix Market files
+    /// stiffness.mtx and mass.mtx of the run folder.
+    #[arg(long)]
+    export_matrices: bool,
     #[command(flatten)]
     out: OutDir,
     #[command(flatten)]
@@ -54,7 +59,7 @@ pub fn run(args: RingModesArgs, global: &Global) -> anyhow::Result<()> {
     let analysis = ring_modes(&cfg)
         .map_err(|e| naming_flags(e, &flags))
         .with_context(|| format!("ring modes of {}", cfg.origin))?;
-    write_ring_modes(&cfg, &analysis, &out)?;
+    write_ring_modes(&cfg, &analysis, &out, args.export_matrices)?;
     let summary = &analysis.summary;
     if args.output.json {
         println!("{}", serde_json::to_string_pretty(summary)?);

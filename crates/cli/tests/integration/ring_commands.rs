@@ -50,6 +50,80 @@ fn ring_modes_plain_free_ring_json() {
     ] {
         assert!(out.join(file).exists(), "missing {file}");
     }
+    assert!(
+        !out.join("stiffness.mtx").exists(),
+        "matrices only with --export-matrices"
+    );
+    common::assert_self_describing(&out);
+}
+
+/// The entries of a Matrix Market coordinate file as (row, column, value),
+/// with its order and declared entry count; fails on anything else.
+fn matrix_market_entries(path: &std::path::Path) -> (usize, usize, Vec<(usize, usize, f64)>) {
+    let text = std::fs::read_to_string(path).unwrap();
+    let mut lines = text
+        .lines()
+        .filter(|l| !l.starts_with('%') || l.starts_with("%%"));
+    assert_eq!(
+        lines.next(),
+        Some("%%MatrixMarket matrix coordinate real symmetric")
+    );
+    let size: Vec<usize> = lines
+        .next()
+        .unwrap()
+        .split_whitespace()
+        .map(|t| t.parse().unwrap())
+        .collect();
+    assert_eq!(size.len(), 3);
+    assert_eq!(size[0], size[1], "square");
+    let entries = lines
+        .map(|line| {
+            let fields: Vec<&str> = line.split_whitespace().collect();
+            assert_eq!(fields.len(), 3, "{line}");
+            (
+                fields[0].parse().unwrap(),
+                fields[1].parse().unwrap(),
+                fields[2].parse().unwrap(),
+            )
+        })
+        .collect();
+    (size[0], size[2], entries)
+}
+
+/// `--export-matrices` writes K and M of the supported ring on its free
+/// DOFs (the order is the summary's `dof`): lower triangles on one pattern,
+/// positive diagonals, listed in the manifest.
+#[test]
+fn ring_modes_export_matrices_writes_matrix_market_files() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("modes");
+    let summary = json_of(&epicyclic(&[
+        "ring-modes",
+        "--plain-ring",
+        "0.15375,0.17375,0.05",
+        "--supports",
+        "8",
+        "--modes",
+        "4",
+        "--export-matrices",
+        "--out",
+        out.to_str().unwrap(),
+        "--json",
+    ]));
+    let dof = summary["dof"].as_u64().unwrap() as usize;
+    let (n_k, declared_k, k) = matrix_market_entries(&out.join("stiffness.mtx"));
+    let (n_m, declared_m, m) = matrix_market_entries(&out.join("mass.mtx"));
+    assert_eq!((n_k, n_m), (dof, dof));
+    assert_eq!((k.len(), m.len()), (declared_k, declared_m));
+    let pattern = |entries: &[(usize, usize, f64)]| -> Vec<(usize, usize)> {
+        entries.iter().map(|&(r, c, _)| (r, c)).collect()
+    };
+    assert_eq!(pattern(&k), pattern(&m), "K and M share one pattern");
+    assert!(k.iter().all(|&(r, c, _)| c <= r && r <= dof && c >= 1));
+    for entries in [&k, &m] {
+        let diagonal = entries.iter().filter(|&&(r, c, v)| r == c && v > 0.0);
+        assert_eq!(diagonal.count(), dof, "a positive diagonal entry per DOF");
+    }
     common::assert_self_describing(&out);
 }
 
