@@ -1,7 +1,8 @@
 //! Default wind-testbench ring (Z = 100, m = 4.5 mm, 20 mm rim, 8 supports,
 //! mesh refinement 2, 86 400 free DOFs): mesh, assemble, factor and extract
 //! 50 modes; and the 50-mode extraction alone (factor + Lanczos) on the
-//! assembled model with the default block size and with single vectors.
+//! assembled model for each of the block sizes the default was chosen from
+//! (1 = single vectors).
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use epicyclic_gear::Material;
@@ -61,7 +62,7 @@ fn bench(c: &mut Criterion) {
     let model = wind_testbench_model();
     let (k, m) = (&model.system.stiffness, &model.system.mass);
     let default = LanczosOptions::default();
-    for block_size in [default.block_size, 1] {
+    for block_size in [1, 2, 4, 6, 8, 10, 12, 16, 24] {
         let options = LanczosOptions {
             block_size,
             ..default

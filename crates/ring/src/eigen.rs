@@ -8,10 +8,13 @@
 //! even with rigid-body modes; its eigenvalues θ = 1/(λ − σ) are largest for
 //! the lowest λ. Each step applies A to a block of b Lanczos vectors Q_j by
 //! one multi-right-hand-side sparse Cholesky solve of their stored mass
-//! products, subtracts the block three-term recurrence, orthogonalises the
-//! result against all previous Lanczos vectors by dense matrix–matrix
-//! products ([`crate::lanczos_basis`]) and M-orthonormalises it into the next
-//! block, W = Q_{j+1} B_{j+1}. Convergence is checked from the first
+//! products (the right-hand sides split between the threads), subtracts the
+//! block three-term recurrence, orthogonalises the result against all
+//! previous Lanczos vectors and M-orthonormalises it into the next block,
+//! W = Q_{j+1} B_{j+1}, by block Gram–Schmidt and Cholesky QR in dense
+//! matrix–matrix products ([`crate::lanczos_basis`]), with the mass
+//! products of the whole block in one pass over M
+//! ([`crate::block_sparse`]). Convergence is checked from the first
 //! `steps_per_mode × count` (at least count + 20) Lanczos vectors on, then
 //! after every max(b, count/10) more, and the iteration stops as soon as all
 //! wanted pairs have converged. The Ritz
@@ -19,9 +22,11 @@
 //! pair (θ, s) has the residual ‖A x − θ x‖_M = ‖B_{j+1} s_j‖ with s_j the
 //! part of s on the last block.
 
+use crate::block_sparse::BlockSparseMatrix;
+use crate::block_tridiagonal::BlockTridiagonal;
 use crate::error::RingError;
-use crate::lanczos_basis::{LanczosBasis, mass_product, random_vector};
-use crate::linalg::{SparseCholesky, dense_product, dense_symmetric_eigen};
+use crate::lanczos_basis::{LanczosBasis, random_vector};
+use crate::linalg::{SparseCholesky, dense_product_columns, dense_symmetric_eigen};
 use crate::sparse::{CscMatrix, dot};
 
 /// Largest accepted Lanczos block size.
@@ -71,79 +76,6 @@ impl EigenPairs {
     }
 }
 
-/// The block tridiagonal projection T = Qᵀ M A Q built step by step: the
-/// diagonal blocks A_j = Q_jᵀ M A Q_j and the sub-diagonal blocks B_{j+1} of
-/// A Q_j = Q_{j−1} B_jᵀ + Q_j A_j + Q_{j+1} B_{j+1}.
-#[derive(Default)]
-struct BlockTridiagonal {
-    /// First row of each block.
-    starts: Vec<usize>,
-    /// Size of each block.
-    sizes: Vec<usize>,
-    /// A_j, column-major, symmetrised.
-    diagonal: Vec<Vec<f64>>,
-    /// B_{j+1}, column-major, size_{j+1} × size_j (the last one couples to
-    /// the block not yet in T).
-    below: Vec<Vec<f64>>,
-}
-
-impl BlockTridiagonal {
-    fn order(&self) -> usize {
-        self.starts
-            .last()
-            .map_or(0, |s| s + self.sizes[self.sizes.len() - 1])
-    }
-
-    fn push(&mut self, size: usize, diagonal: Vec<f64>, below: Vec<f64>) {
-        self.starts.push(self.order());
-        self.sizes.push(size);
-        self.diagonal.push(diagonal);
-        self.below.push(below);
-    }
-
-    /// T as a dense column-major matrix.
-    fn dense(&self) -> Vec<f64> {
-        let m = self.order();
-        let mut t = vec![0.0; m * m];
-        for (j, (&start, &size)) in self.starts.iter().zip(&self.sizes).enumerate() {
-            for c in 0..size {
-                for r in 0..size {
-                    t[(start + c) * m + start + r] = self.diagonal[j][c * size + r];
-                }
-            }
-            if j + 1 < self.starts.len() {
-                let next = self.starts[j + 1];
-                let rows = self.sizes[j + 1];
-                for c in 0..size {
-                    for r in 0..rows {
-                        let v = self.below[j][c * rows + r];
-                        t[(start + c) * m + next + r] = v;
-                        t[(next + r) * m + start + c] = v;
-                    }
-                }
-            }
-        }
-        t
-    }
-
-    /// ‖B_last s_last‖ for a Ritz vector s of T: the M-norm of A x − θ x.
-    fn residual_norm(&self, s: &[f64]) -> f64 {
-        let j = self.starts.len() - 1;
-        let (start, size) = (self.starts[j], self.sizes[j]);
-        let below = &self.below[j];
-        let rows = below.len() / size.max(1);
-        (0..rows)
-            .map(|r| {
-                (0..size)
-                    .map(|c| below[c * rows + r] * s[start + c])
-                    .sum::<f64>()
-                    .powi(2)
-            })
-            .sum::<f64>()
-            .sqrt()
-    }
-}
-
 /// The `count` lowest eigenpairs of K x = λ M x (K, M symmetric, M positive
 /// definite, K positive semi-definite) by block shift-invert Lanczos.
 pub fn lowest_modes(
@@ -189,8 +121,9 @@ pub fn lowest_modes(
             -1e-6 * kmax / mmax
         }
     };
-    let shifted = stiffness.linear_combination(1.0, mass, -shift);
-    let chol = SparseCholesky::factor(&shifted, "K - shift*M")?;
+    let chol = SparseCholesky::factor_sum(stiffness, mass, -shift, "K - shift*M")?;
+
+    let mass = BlockSparseMatrix::new(mass)?;
 
     let b = options.block_size.min(n);
     let cap = n.min((10 * count).max(count + 60));
@@ -204,15 +137,15 @@ pub fn lowest_modes(
         .flat_map(|seed| random_vector(n, seed))
         .collect();
     let mut mw = vec![0.0; n * b];
-    mass_product(mass, &w, &mut mw);
+    mass.apply(&w, &mut mw);
     chol.solve_in_place(&mut mw);
     w.copy_from_slice(&mw);
-    mass_product(mass, &w, &mut mw);
+    mass.apply(&w, &mut mw);
     let start_norm = (0..b)
         .map(|c| dot(&w[c * n..(c + 1) * n], &mw[c * n..(c + 1) * n]))
         .fold(0.0f64, f64::max)
         .sqrt();
-    basis.append_block(mass, &mut w, &mut mw, b, 1e-12 * start_norm);
+    basis.extend(&mass, &mut w, b, 1e-12 * start_norm);
 
     let mut t = BlockTridiagonal::default();
     let mut scale = 0.0f64;
@@ -220,15 +153,20 @@ pub fn lowest_modes(
         while t.order() < target && basis.vector_count() > t.order() {
             let start = t.order();
             let size = basis.vector_count() - start;
-            let mut w = basis.mass_products(start, size).to_vec();
+            w.clear();
+            w.extend_from_slice(basis.mass_products(start, size));
             chol.solve_in_place(&mut w);
             let previous = t
                 .starts
                 .last()
                 .map(|&s| (s..start, t.below[t.below.len() - 1].as_slice()));
             let local = basis.subtract_recurrence(&mut w, start..start + size, previous);
-            let (c, mut mw) = basis.orthogonalise_block(mass, &mut w, size);
+            for col in 0..size {
+                scale = scale.max(local[col * size + col].abs());
+            }
             let k = basis.vector_count();
+            let extension = basis.extend(&mass, &mut w, size, 1e-12 * scale);
+            let c = &extension.coefficients;
             let mut diagonal = vec![0.0; size * size];
             for col in 0..size {
                 for row in 0..size {
@@ -239,10 +177,8 @@ pub fn lowest_modes(
                             + c[col * k + start + row]
                             + c[row * k + start + col]);
                 }
-                scale = scale.max(diagonal[col * size + col].abs());
             }
-            let below = basis.append_block(mass, &mut w, &mut mw, size, 1e-12 * scale);
-            t.push(size, diagonal, below);
+            t.push(size, diagonal, extension.below);
         }
         let m = t.order();
         let (theta, s) = dense_symmetric_eigen(m, &t.dense())?;
@@ -259,10 +195,8 @@ pub fn lowest_modes(
                 let idx = m - 1 - k;
                 wanted.extend_from_slice(&s[idx * m..idx * m + m]);
             }
-            let mut ritz = vec![0.0; n * count];
-            dense_product(basis.vectors(m), n, m, &wanted, count, 1.0, &mut ritz);
+            let vectors = dense_product_columns(basis.vectors(m), n, m, &wanted, count);
             let eigenvalues = (0..count).map(|k| shift + 1.0 / theta[m - 1 - k]).collect();
-            let vectors = ritz.chunks(n).map(<[f64]>::to_vec).collect();
             return Ok(EigenPairs {
                 eigenvalues,
                 vectors,

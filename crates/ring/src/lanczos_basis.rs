@@ -5,18 +5,33 @@
 //!
 //! A new block W = A Q_j first has the block three-term recurrence
 //! subtracted (W ← W − Q_j A_j − Q_{j−1} B_jᵀ, where the large cancellation
-//! happens), and is then orthogonalised against the whole basis by one
-//! classical Gram–Schmidt pass in the M-inner product written as dense matrix
-//! products (C = Pᵀ W, W ← W − Q C), with a second pass only when the first
-//! removed more than 1 − 1/√2 of some column's M-norm (the Daniel–Gragg–Kaufman–Stewart
-//! 1976 criterion, Math. Comp. 30:772). Its columns are then M-orthonormalised
-//! among themselves by modified Gram–Schmidt, W = Q_new B; a column that turns
-//! out dependent (an invariant subspace) is replaced by a fresh random vector
-//! orthogonal to the basis, with a zero diagonal entry of B.
+//! happens). It is then orthogonalised against the whole basis by classical
+//! block Gram–Schmidt in the M-inner product, as dense matrix products
+//! (C = Pᵀ W, W ← W − Q C), and M-orthonormalised among itself by Cholesky
+//! QR of its Gram matrix ([`crate::cholesky_qr`]). Both are done a second
+//! time, never a third ("twice is enough": Giraud, Langou, Rozložník & van
+//! den Eshof 2005, Numer. Math. 101:87; for blocks, Barlow & Smoktunowicz
+//! 2013, Numer. Math. 123:395), the Cholesky QR always, the pass against the
+//! basis only when the first may have left more than round-off along it: when
+//! it removed more than 1 − 1/√2 of some column's M-norm (the
+//! Daniel–Gragg–Kaufman–Stewart 1976 criterion, Math. Comp. 30:772) or the
+//! block is so ill-conditioned that normalising it magnifies what is left by
+//! more than `ONE_PASS_CONDITION` (8). A block too close to dependent for its
+//! Gram matrix (an invariant subspace) is M-orthonormalised column by column
+//! by modified Gram–Schmidt instead, where a dependent column is replaced by
+//! a fresh random vector orthogonal to the basis, with a zero diagonal entry
+//! of B.
 
+use crate::block_sparse::BlockSparseMatrix;
+use crate::cholesky_qr::cholesky_qr_step;
 use crate::linalg::{dense_product, dense_transpose_product};
-use crate::sparse::{CscMatrix, dot};
+use crate::sparse::dot;
 use std::ops::Range;
+
+/// Largest condition number of a block (columns scaled to unit M-norm) for
+/// which one pass against the basis is kept: normalising the block can
+/// magnify the round-off it leaves along the basis by this factor.
+const ONE_PASS_CONDITION: f64 = 8.0;
 
 /// Deterministic pseudo-random vector in [−1, 1]ⁿ (a fixed linear congruential sequence).
 pub fn random_vector(n: usize, seed: u64) -> Vec<f64> {
@@ -33,13 +48,16 @@ pub fn random_vector(n: usize, seed: u64) -> Vec<f64> {
         .collect()
 }
 
-/// M X for a column-major n × b block X, column by column (each product is
-/// parallel over rows; a product of the interleaved block was measured no
-/// faster, as the interleaved block no longer fits the per-core cache).
-pub fn mass_product(mass: &CscMatrix, x: &[f64], mx: &mut [f64]) {
-    for (column, product) in x.chunks_exact(mass.n).zip(mx.chunks_exact_mut(mass.n)) {
-        mass.mul_vec(column, product);
-    }
+/// The coefficients of one extension of the basis by a block W = Q_new B
+/// + Q C.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BlockExtension {
+    /// C: W's components along the vectors stored before, column-major
+    /// (those vectors × b).
+    pub coefficients: Vec<f64>,
+    /// B, column-major (appended vectors × b; upper triangular unless a
+    /// column was replaced).
+    pub below: Vec<f64>,
 }
 
 /// Lanczos vectors and their mass products, column-major.
@@ -110,38 +128,74 @@ impl LanczosBasis {
         diagonal
     }
 
-    /// W ← W − Q C with C = Pᵀ W for the n × b block `w` (one classical
-    /// Gram–Schmidt pass in the M-inner product against every stored vector),
-    /// repeated once when a column's M-norm after the pass is below the norm
-    /// of its coefficients (DGKS). Returns the total coefficients C
-    /// (column-major k × b) and M W.
-    pub fn orthogonalise_block(
-        &self,
-        mass: &CscMatrix,
+    /// Orthogonalises the column-major n × b block `w` against the basis and
+    /// M-orthonormalises it, appending the result, so that the given block
+    /// is Q C + Q_new B (see the module documentation). A column whose M-norm
+    /// falls to `deflation_norm` or below is dependent and replaced. Once
+    /// the basis spans the whole space nothing more is appended.
+    pub fn extend(
+        &mut self,
+        mass: &BlockSparseMatrix<'_>,
         w: &mut [f64],
         b: usize,
-    ) -> (Vec<f64>, Vec<f64>) {
+        deflation_norm: f64,
+    ) -> BlockExtension {
         let (n, k) = (self.n, self.vector_count());
-        let mut coefficients = dense_transpose_product(&self.p, n, k, w, b);
-        dense_product(&self.q, n, k, &coefficients, b, -1.0, w);
+        let mut coefficients = self.project_out(w, b);
         let mut mw = vec![0.0; n * b];
-        mass_product(mass, w, &mut mw);
-        let needs_second_pass = (0..b).any(|c| {
+        mass.apply(w, &mut mw);
+        let mut second_pass = (0..b).any(|c| {
             let column = n * c..n * (c + 1);
             let norm = dot(&w[column.clone()], &mw[column]).max(0.0).sqrt();
             let removed = &coefficients[k * c..k * (c + 1)];
             norm < dot(removed, removed).sqrt()
         });
-        if needs_second_pass {
-            let second = dense_transpose_product(&self.p, n, k, w, b);
-            dense_product(&self.q, n, k, &second, b, -1.0, w);
-            dense_product(&self.p, n, k, &second, b, -1.0, &mut mw);
-            coefficients
-                .iter_mut()
-                .zip(&second)
-                .for_each(|(c, s)| *c += s);
+        // The given block minus Q C is always the current `w` times `factor`.
+        let mut factor: Vec<f64> = (0..b * b)
+            .map(|i| if i % (b + 1) == 0 { 1.0 } else { 0.0 })
+            .collect();
+        let first = (k + b <= n)
+            .then(|| cholesky_qr_step(w, &mut mw, n, b, deflation_norm))
+            .flatten();
+        if let Some(first) = &first {
+            factor.clone_from(&first.r);
+            second_pass |= first.condition > ONE_PASS_CONDITION;
         }
-        (coefficients, mw)
+        if second_pass {
+            let second = self.project_out(w, b);
+            dense_product(&second, k, b, &factor, b, 1.0, &mut coefficients);
+            mass.apply(w, &mut mw);
+        }
+        let below = match first.and_then(|_| cholesky_qr_step(w, &mut mw, n, b, 0.0)) {
+            Some(last) => {
+                self.q.extend_from_slice(w);
+                self.p.extend_from_slice(&mw);
+                let mut below = vec![0.0; b * b];
+                dense_product(&last.r, b, b, &factor, b, 1.0, &mut below);
+                below
+            }
+            None => {
+                let by_columns = self.append_by_columns(mass, w, &mut mw, b, deflation_norm);
+                let rows = by_columns.len() / b.max(1);
+                let mut below = vec![0.0; rows * b];
+                dense_product(&by_columns, rows, b, &factor, b, 1.0, &mut below);
+                below
+            }
+        };
+        BlockExtension {
+            coefficients,
+            below,
+        }
+    }
+
+    /// One classical Gram–Schmidt pass of the n × b block `w` against the
+    /// whole basis in the M-inner product: W ← W − Q C with C = Pᵀ W
+    /// (returned, column-major k × b).
+    fn project_out(&self, w: &mut [f64], b: usize) -> Vec<f64> {
+        let (n, k) = (self.n, self.vector_count());
+        let coefficients = dense_transpose_product(&self.p, n, k, w, b);
+        dense_product(&self.q, n, k, &coefficients, b, -1.0, w);
+        coefficients
     }
 
     /// Classical Gram–Schmidt of one vector against the whole basis with the
@@ -176,9 +230,9 @@ impl LanczosBasis {
     /// vector orthogonal to the basis, with B's diagonal entry zero. Once the
     /// basis spans the whole space nothing more is appended. Returns B, column-major
     /// (rows = appended vectors, b columns).
-    pub fn append_block(
+    fn append_by_columns(
         &mut self,
-        mass: &CscMatrix,
+        mass: &BlockSparseMatrix<'_>,
         w: &mut [f64],
         mw: &mut [f64],
         b: usize,
@@ -216,7 +270,7 @@ impl LanczosBasis {
                 self.seed += 1;
                 let mut fresh = random_vector(n, self.seed);
                 let mut mass_fresh = vec![0.0; n];
-                mass.mul_vec(&fresh, &mut mass_fresh);
+                mass.apply(&fresh, &mut mass_fresh);
                 let (_, fresh_norm) = self.orthogonalise_vector(&mut fresh, &mut mass_fresh);
                 self.push(&fresh, &mass_fresh, fresh_norm);
             }
@@ -225,5 +279,88 @@ impl LanczosBasis {
         (0..b)
             .flat_map(|i| r[i * b..i * b + appended].to_vec())
             .collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sparse::CscMatrix;
+
+    /// M = diag(1, 2, …, n).
+    fn diagonal_mass(n: usize) -> CscMatrix {
+        let mut m = CscMatrix::from_pattern(n, (0..n).map(|i| (i, i)).collect());
+        for (i, v) in m.values.iter_mut().enumerate() {
+            *v = (i + 1) as f64;
+        }
+        m
+    }
+
+    /// Largest |Qᵀ M Q − I| over the basis and largest |M Q − P|.
+    fn basis_errors(basis: &LanczosBasis, mass: &CscMatrix) -> (f64, f64) {
+        let (n, k) = (basis.n, basis.vector_count());
+        let q = basis.vectors(k);
+        let p = basis.mass_products(0, k);
+        let mut orthonormality = 0.0f64;
+        let mut products = 0.0f64;
+        for i in 0..k {
+            let qi = &q[i * n..(i + 1) * n];
+            for j in 0..k {
+                let qj = &q[j * n..(j + 1) * n];
+                let mij: f64 = (0..n).map(|r| qi[r] * mass.values[r] * qj[r]).sum();
+                orthonormality = orthonormality.max((mij - if i == j { 1.0 } else { 0.0 }).abs());
+            }
+            for r in 0..n {
+                products = products.max((p[i * n + r] - mass.values[r] * qi[r]).abs());
+            }
+        }
+        (orthonormality, products)
+    }
+
+    /// A block that lies almost in the span of the basis (one pass leaves
+    /// too much along it) and whose own columns are almost dependent
+    /// (condition ≈ 10³, beyond one pass): after the extension the basis is
+    /// M-orthonormal to 1e-14 and the block is Q C + Q_new B to 1e-13.
+    #[test]
+    fn extension_by_a_nearly_dependent_block_stays_orthonormal() {
+        let (n, b) = (400, 4);
+        let mass_matrix = diagonal_mass(n);
+        let mass = BlockSparseMatrix::new(&mass_matrix).unwrap();
+        let mut basis = LanczosBasis::with_capacity(n, 2 * b, 9);
+        let mut start: Vec<f64> = (1..=b as u64).flat_map(|s| random_vector(n, s)).collect();
+        basis.extend(&mass, &mut start, b, 0.0);
+        assert_eq!(basis.vector_count(), b);
+        let shared = random_vector(n, 7);
+        let block: Vec<f64> = (0..n * b)
+            .map(|k| {
+                let (r, c) = (k % n, k / n);
+                let along: f64 = (0..b)
+                    .map(|j| basis.q[j * n + r] * (1 + j + c) as f64)
+                    .sum();
+                along + 1e-5 * (shared[r] + 1e-3 * random_vector(n, 20 + c as u64)[r])
+            })
+            .collect();
+        let mut w = block.clone();
+        let extension = basis.extend(&mass, &mut w, b, 0.0);
+        assert_eq!(basis.vector_count(), 2 * b);
+        let (orthonormality, products) = basis_errors(&basis, &mass_matrix);
+        assert!(orthonormality < 1e-14, "{orthonormality}");
+        assert!(products < 1e-12, "{products}");
+        let q = basis.vectors(2 * b);
+        let scale = block.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        for c in 0..b {
+            for r in 0..n {
+                let old: f64 = (0..b)
+                    .map(|j| q[j * n + r] * extension.coefficients[c * b + j])
+                    .sum();
+                let new: f64 = (0..b)
+                    .map(|j| q[(b + j) * n + r] * extension.below[c * b + j])
+                    .sum();
+                assert!(
+                    (old + new - block[c * n + r]).abs() < 1e-13 * scale,
+                    "({r}, {c})"
+                );
+            }
+        }
     }
 }

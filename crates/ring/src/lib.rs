@@ -6,12 +6,17 @@
 //!   built from one tooth-plus-rim sector rotated Z times, and the crack seam;
 //! - [`element`]: the 8-node serendipity plane-stress quadrilateral;
 //! - [`assembly`], [`support`]: global sparse K and M with supports;
-//! - [`eigen`]: shift-invert Lanczos for the lowest modes;
+//! - [`eigen`]: shift-invert Lanczos for the lowest modes, with its basis
+//!   and block Gram–Schmidt in [`lanczos_basis`] and [`cholesky_qr`] and its
+//!   blocked mass products in [`block_sparse`];
 //! - [`gauge`], [`load`]: strain gauges as influence rows, consistent point loads;
 //! - [`io::vtk`]: ParaView export;
 //! - [`linalg`]: the only module that calls faer.
 
 pub mod assembly;
+pub mod block_sparse;
+mod block_tridiagonal;
+pub mod cholesky_qr;
 pub mod eigen;
 pub mod element;
 pub mod error;
@@ -21,11 +26,13 @@ pub mod io;
 pub mod lanczos_basis;
 pub mod linalg;
 pub mod load;
+pub mod lower_triangle;
 pub mod mesh;
 pub mod model;
 pub mod moving_load;
 pub mod nodal;
 pub mod plane_stress;
+mod row_chunks;
 pub mod sparse;
 pub mod support;
 pub mod transient;

@@ -1,10 +1,16 @@
 //! Every call into faer (pinned at 0.24.4) lives here: sparse Cholesky
-//! factorisation and solves, and dense self-adjoint eigen decompositions.
+//! factorisation and solves, products of tall dense blocks, dense Cholesky
+//! factors and triangular solves of small blocks, and dense self-adjoint
+//! eigen decompositions.
 
 use crate::error::RingError;
+use crate::lower_triangle::LowerTriangle;
+use crate::row_chunks::row_chunks;
 use crate::sparse::CscMatrix;
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::matmul::matmul;
+use faer::linalg::triangular_solve::solve_lower_triangular_in_place;
+use faer::reborrow::{Reborrow, ReborrowMut};
 use faer::sparse::linalg::SupernodalThreshold;
 use faer::sparse::linalg::cholesky::{
     CholeskySymbolicParams, LltRef, SymbolicCholesky, SymmetricOrdering,
@@ -16,20 +22,39 @@ use rayon::prelude::*;
 use std::sync::Arc;
 
 /// Sparse LLᵀ factorisation (faer, AMD fill-reducing ordering, supernodal) of
-/// a symmetric positive definite matrix. The supernodal form is forced: its
-/// dense supernode blocks make solves with several right-hand sides much
-/// cheaper per vector than the column-by-column simplicial form.
+/// a symmetric positive definite matrix, from its lower triangle with 32-bit
+/// indices ([`LowerTriangle`]). The supernodal form is forced: its dense
+/// supernode blocks make solves with several right-hand sides much cheaper
+/// per vector than the column-by-column simplicial form.
 #[derive(Debug, Clone)]
 pub struct SparseCholesky {
     n: usize,
-    symbolic: Arc<SymbolicCholesky<usize>>,
+    symbolic: Arc<SymbolicCholesky<u32>>,
     values: Vec<f64>,
 }
 
 impl SparseCholesky {
     /// Factors `a` (its lower triangle is read). `name` names the matrix in errors.
     pub fn factor(a: &CscMatrix, name: &'static str) -> Result<Self, RingError> {
-        let pattern = SymbolicSparseColMatRef::new_checked(a.n, a.n, &a.col_ptr, None, &a.row_idx);
+        Self::factor_lower(&LowerTriangle::of(a, None)?, name)
+    }
+
+    /// Factors A + βB (their lower triangles are read, the patterns may
+    /// differ), without forming the sum in full: for a shift-invert operator
+    /// K − σM. `name` names the matrix in errors.
+    pub fn factor_sum(
+        a: &CscMatrix,
+        b: &CscMatrix,
+        beta: f64,
+        name: &'static str,
+    ) -> Result<Self, RingError> {
+        Self::factor_lower(&LowerTriangle::of(a, Some((b, beta)))?, name)
+    }
+
+    fn factor_lower(lower: &LowerTriangle, name: &'static str) -> Result<Self, RingError> {
+        let n = lower.n;
+        let pattern =
+            SymbolicSparseColMatRef::new_checked(n, n, &lower.col_ptr, None, &lower.row_idx);
         let params = CholeskySymbolicParams {
             supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SUPERNODAL,
             ..Default::default()
@@ -44,7 +69,7 @@ impl SparseCholesky {
         symbolic
             .factorize_numeric_llt(
                 &mut values,
-                SparseColMatRef::new(pattern, &a.values),
+                SparseColMatRef::new(pattern, &lower.values),
                 Side::Lower,
                 Default::default(),
                 par,
@@ -53,7 +78,7 @@ impl SparseCholesky {
             )
             .map_err(|_| RingError::Factorisation { matrix: name })?;
         Ok(SparseCholesky {
-            n: a.n,
+            n,
             symbolic: Arc::new(symbolic),
             values,
         })
@@ -65,22 +90,35 @@ impl SparseCholesky {
     }
 
     /// Overwrites `rhs` (length n·k, column-major, k right-hand sides) with
-    /// A⁻¹ rhs, all k in one pass over the factor.
+    /// A⁻¹ rhs. The right-hand sides are split into one group per thread,
+    /// each group solved in one sequential pass over the factor, the groups
+    /// in parallel: faer's supernodal solve goes through the supernodes one
+    /// after the other, so its own parallel mode can only split the small
+    /// dense products inside each supernode.
     pub fn solve_in_place(&self, rhs: &mut [f64]) {
+        let n = self.n.max(1);
+        let k = rhs.len() / n;
+        let per_thread = k.div_ceil(rayon::current_num_threads()).max(1);
+        rhs.par_chunks_mut(per_thread * n)
+            .for_each(|group| self.solve_sequential(group));
+    }
+
+    /// All right-hand sides of `rhs` (column-major) in one sequential pass.
+    fn solve_sequential(&self, rhs: &mut [f64]) {
         let k = rhs.len() / self.n.max(1);
-        let par = Par::rayon(0);
-        let mut scratch = MemBuffer::new(self.symbolic.solve_in_place_scratch::<f64>(k, par));
+        let mut scratch = MemBuffer::new(self.symbolic.solve_in_place_scratch::<f64>(k, Par::Seq));
         LltRef::new(&self.symbolic, &self.values).solve_in_place_with_conj(
             Conj::No,
             MatMut::from_column_major_slice_mut(rhs, self.n, k),
-            par,
+            Par::Seq,
             MemStack::new(&mut scratch),
         );
     }
 }
 
 /// Rows of the tall blocks handled by one parallel work item in
-/// [`dense_transpose_product`].
+/// [`dense_transpose_product`], [`dense_product`],
+/// [`dense_product_columns`] and [`solve_right_lower_transposed`].
 const ROWS_PER_CHUNK: usize = 2048;
 
 /// Qᵀ X for a column-major n × k block Q and an n × c block X: the
@@ -115,16 +153,70 @@ pub fn dense_transpose_product(q: &[f64], n: usize, k: usize, x: &[f64], c: usiz
 }
 
 /// Y ← Y + a·Q S for a column-major n × k block Q, a k × c block S and an
-/// n × c block Y (faer dense product).
+/// n × c block Y: row chunks of Q and Y are multiplied in parallel, each by
+/// one sequential faer dense product. On two cores this is as fast as faer's
+/// own parallel product of such tall, thin blocks or faster (8.5 against
+/// 8.8 ms for 86 400 × 132 by 132 × 6, 20 against 24 ms by 132 × 50), and
+/// every row of the result is formed the same way whatever the number of
+/// threads.
 pub fn dense_product(q: &[f64], n: usize, k: usize, s: &[f64], c: usize, a: f64, y: &mut [f64]) {
-    matmul(
-        MatMut::from_column_major_slice_mut(y, n, c),
-        Accum::Add,
-        MatRef::from_column_major_slice(q, n, k),
-        MatRef::from_column_major_slice(s, k, c),
-        a,
-        Par::rayon(0),
-    );
+    let s = MatRef::from_column_major_slice(s, k, c);
+    MatMut::from_column_major_slice_mut(y, n, c)
+        .par_row_chunks_mut(ROWS_PER_CHUNK)
+        .zip(MatRef::from_column_major_slice(q, n, k).par_row_chunks(ROWS_PER_CHUNK))
+        .for_each(|(y, q)| matmul(y, Accum::Add, q, s, a, Par::Seq));
+}
+
+/// The c columns of Q S for a column-major n × k block Q and a k × c block
+/// S, each as a vector of its own: row chunks are multiplied in parallel,
+/// each by one sequential faer dense product into a buffer of its thread,
+/// and copied into the vectors, so that no n × c intermediate is formed.
+pub fn dense_product_columns(q: &[f64], n: usize, k: usize, s: &[f64], c: usize) -> Vec<Vec<f64>> {
+    let mut columns: Vec<Vec<f64>> = (0..c).map(|_| vec![0.0; n]).collect();
+    let q = MatRef::from_column_major_slice(q, n, k);
+    let s = MatRef::from_column_major_slice(s, k, c);
+    row_chunks(columns.iter_mut().map(Vec::as_mut_slice), n, ROWS_PER_CHUNK)
+        .into_par_iter()
+        .enumerate()
+        .for_each_init(
+            || Mat::<f64>::zeros(ROWS_PER_CHUNK, c),
+            |part, (chunk, mut pieces)| {
+                let rows = pieces.first().map_or(0, |piece| piece.len());
+                let mut part = part.as_mut().subrows_mut(0, rows);
+                let q = q.subrows(chunk * ROWS_PER_CHUNK, rows);
+                matmul(part.rb_mut(), Accum::Replace, q, s, 1.0, Par::Seq);
+                for (j, piece) in pieces.iter_mut().enumerate() {
+                    piece
+                        .iter_mut()
+                        .zip(part.rb().col(j).iter())
+                        .for_each(|(y, v)| *y = *v);
+                }
+            },
+        );
+    columns
+}
+
+/// The lower triangular Cholesky factor L (column-major, G = L Lᵀ) of the
+/// symmetric b × b matrix `g` given column-major (its lower triangle is
+/// read; faer's dense LLᵀ), or `None` when `g` is not numerically positive
+/// definite.
+pub fn dense_cholesky(b: usize, g: &[f64]) -> Option<Vec<f64>> {
+    let llt = Mat::from_fn(b, b, |i, j| g[j * b + i])
+        .llt(Side::Lower)
+        .ok()?;
+    let l = llt.L();
+    Some((0..b * b).map(|k| l[(k % b, k / b)]).collect())
+}
+
+/// W ← W L⁻ᵀ for a column-major n × b block W and a lower triangular b × b
+/// matrix L (column-major; with R = Lᵀ this is W R⁻¹): every row chunk of W
+/// is a set of independent right-hand sides of L Xᵀ = Wᵀ, solved in
+/// parallel by faer's triangular solve.
+pub fn solve_right_lower_transposed(w: &mut [f64], n: usize, b: usize, l: &[f64]) {
+    let l = MatRef::from_column_major_slice(l, b, b);
+    MatMut::from_column_major_slice_mut(w, n, b)
+        .par_row_chunks_mut(ROWS_PER_CHUNK)
+        .for_each(|rows| solve_lower_triangular_in_place(l, rows.transpose_mut(), Par::Seq));
 }
 
 /// The power of two nearest above the largest |entry| (1 for a zero matrix):
@@ -175,9 +267,9 @@ pub fn dense_generalized_eigenvalues(k: &CscMatrix, m: &CscMatrix) -> Result<Vec
         })?;
     let l = llt.L();
     let mut x = Mat::from_fn(n, n, |i, j| kd[j * n + i]);
-    faer::linalg::triangular_solve::solve_lower_triangular_in_place(l, x.as_mut(), Par::Seq);
+    solve_lower_triangular_in_place(l, x.as_mut(), Par::Seq);
     let mut y = x.transpose().to_owned();
-    faer::linalg::triangular_solve::solve_lower_triangular_in_place(l, y.as_mut(), Par::Seq);
+    solve_lower_triangular_in_place(l, y.as_mut(), Par::Seq);
     let sym: Vec<f64> = (0..n * n)
         .map(|k| 0.5 * (y[(k % n, k / n)] + y[(k / n, k % n)]))
         .collect();
@@ -209,6 +301,32 @@ mod tests {
             }
         }
         a
+    }
+
+    /// The columns of Q S over several row chunks are those of the
+    /// product accumulated into one block and of the sums written out.
+    #[test]
+    fn product_columns_match_the_block_product() {
+        let (n, k, c) = (5000, 7, 3);
+        let q: Vec<f64> = (0..n * k)
+            .map(|i| ((i * 31 + 7) % 17) as f64 - 8.0)
+            .collect();
+        let s: Vec<f64> = (0..k * c)
+            .map(|i| ((i * 5 + 1) % 9) as f64 * 0.25)
+            .collect();
+        let columns = dense_product_columns(&q, n, k, &s, c);
+        let mut block = vec![0.0; n * c];
+        dense_product(&q, n, k, &s, c, 1.0, &mut block);
+        for (j, column) in columns.iter().enumerate() {
+            for (i, value) in column.iter().enumerate() {
+                let exact: f64 = (0..k).map(|l| q[l * n + i] * s[j * k + l]).sum();
+                assert!((value - block[j * n + i]).abs() < 1e-12 * exact.abs().max(1.0));
+                assert!(
+                    (value - exact).abs() < 1e-12 * exact.abs().max(1.0),
+                    "({i}, {j})"
+                );
+            }
+        }
     }
 
     #[test]

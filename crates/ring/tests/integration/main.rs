@@ -3,4 +3,5 @@
 
 mod plain_ring;
 mod toothed_mesh;
+mod toothed_modes;
 mod toothed_static;
