@@ -8,7 +8,7 @@
 
 use crate::error::RingError;
 use crate::row_chunks::row_chunks;
-use crate::sparse::CscMatrix;
+use crate::sparse::{CscMatrix, index_u32};
 use rayon::prelude::*;
 use std::ops::Range;
 
@@ -35,17 +35,9 @@ impl<'a> BlockSparseMatrix<'a> {
     /// The matrix `matrix` with 32-bit row indices. Fails when the order
     /// exceeds `u32::MAX`, which such indices cannot address.
     pub fn new(matrix: &'a CscMatrix) -> Result<Self, RingError> {
-        let too_large = || RingError::InvalidCount {
-            field: "matrix order",
-            value: matrix.n,
-            allowed: format!("must be at most {} for 32-bit indices", u32::MAX),
-        };
-        u32::try_from(matrix.n).map_err(|_| too_large())?;
-        let row_idx = matrix
-            .row_idx
-            .iter()
-            .map(|&r| u32::try_from(r).map_err(|_| too_large()))
-            .collect::<Result<Vec<u32>, RingError>>()?;
+        index_u32(matrix.n, "matrix order")?;
+        // every row index is below the order, so it fits as well
+        let row_idx = matrix.row_idx.iter().map(|&r| r as u32).collect();
         Ok(BlockSparseMatrix {
             n: matrix.n,
             col_ptr: &matrix.col_ptr,

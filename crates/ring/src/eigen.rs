@@ -121,7 +121,7 @@ pub fn lowest_modes(
             -1e-6 * kmax / mmax
         }
     };
-    let chol = SparseCholesky::factor_sum(stiffness, mass, -shift, "K - shift*M")?;
+    let chol = SparseCholesky::factor_combination(stiffness, 1.0, mass, -shift, "K - shift*M")?;
 
     let mass = BlockSparseMatrix::new(mass)?;
 

@@ -7,16 +7,17 @@
 //! - [`element`]: the 8-node serendipity plane-stress quadrilateral;
 //! - [`assembly`], [`support`]: global sparse K and M with supports;
 //! - [`eigen`]: shift-invert Lanczos for the lowest modes, with its basis
-//!   and block Gram–Schmidt in [`lanczos_basis`] and [`cholesky_qr`] and its
-//!   blocked mass products in [`block_sparse`];
+//!   and block Gram–Schmidt in [`lanczos_basis`] (with the private modules
+//!   `cholesky_qr` and `block_sparse` for its Cholesky QR and blocked mass
+//!   products);
 //! - [`gauge`], [`load`]: strain gauges as influence rows, consistent point loads;
 //! - [`io::vtk`]: ParaView export;
 //! - [`linalg`]: the only module that calls faer.
 
 pub mod assembly;
-pub mod block_sparse;
+mod block_sparse;
 mod block_tridiagonal;
-pub mod cholesky_qr;
+mod cholesky_qr;
 pub mod eigen;
 pub mod element;
 pub mod error;
@@ -26,7 +27,7 @@ pub mod io;
 pub mod lanczos_basis;
 pub mod linalg;
 pub mod load;
-pub mod lower_triangle;
+mod lower_triangle;
 pub mod mesh;
 pub mod model;
 pub mod moving_load;

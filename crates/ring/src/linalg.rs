@@ -36,19 +36,21 @@ pub struct SparseCholesky {
 impl SparseCholesky {
     /// Factors `a` (its lower triangle is read). `name` names the matrix in errors.
     pub fn factor(a: &CscMatrix, name: &'static str) -> Result<Self, RingError> {
-        Self::factor_lower(&LowerTriangle::of(a, None)?, name)
+        Self::factor_lower(&LowerTriangle::of(a, 1.0, None)?, name)
     }
 
-    /// Factors A + βB (their lower triangles are read, the patterns may
-    /// differ), without forming the sum in full: for a shift-invert operator
-    /// K − σM. `name` names the matrix in errors.
-    pub fn factor_sum(
+    /// Factors αA + βB (their lower triangles are read, the patterns may
+    /// differ), without forming the combination in full: a shift-invert
+    /// operator K − σM, or the effective stiffness of an implicit time step.
+    /// `name` names the matrix in errors.
+    pub fn factor_combination(
         a: &CscMatrix,
+        alpha: f64,
         b: &CscMatrix,
         beta: f64,
         name: &'static str,
     ) -> Result<Self, RingError> {
-        Self::factor_lower(&LowerTriangle::of(a, Some((b, beta)))?, name)
+        Self::factor_lower(&LowerTriangle::of(a, alpha, Some((b, beta)))?, name)
     }
 
     fn factor_lower(lower: &LowerTriangle, name: &'static str) -> Result<Self, RingError> {
@@ -90,27 +92,34 @@ impl SparseCholesky {
     }
 
     /// Overwrites `rhs` (length n·k, column-major, k right-hand sides) with
-    /// A⁻¹ rhs. The right-hand sides are split into one group per thread,
-    /// each group solved in one sequential pass over the factor, the groups
-    /// in parallel: faer's supernodal solve goes through the supernodes one
-    /// after the other, so its own parallel mode can only split the small
-    /// dense products inside each supernode.
+    /// A⁻¹ rhs. Several right-hand sides are split into one group per
+    /// thread, each group solved in one sequential pass over the factor, the
+    /// groups in parallel: faer's supernodal solve goes through the
+    /// supernodes one after the other, so its own parallel mode can only
+    /// split the small dense products inside each supernode. A single
+    /// right-hand side (a time step of the direct integration) is solved in
+    /// one pass with that parallel mode.
     pub fn solve_in_place(&self, rhs: &mut [f64]) {
         let n = self.n.max(1);
         let k = rhs.len() / n;
-        let per_thread = k.div_ceil(rayon::current_num_threads()).max(1);
+        let threads = rayon::current_num_threads();
+        if k < 2 || threads < 2 {
+            return self.solve_pass(rhs, Par::rayon(0));
+        }
+        let per_thread = k.div_ceil(threads);
         rhs.par_chunks_mut(per_thread * n)
-            .for_each(|group| self.solve_sequential(group));
+            .for_each(|group| self.solve_pass(group, Par::Seq));
     }
 
-    /// All right-hand sides of `rhs` (column-major) in one sequential pass.
-    fn solve_sequential(&self, rhs: &mut [f64]) {
+    /// All right-hand sides of `rhs` (column-major) in one pass over the
+    /// factor, with parallelism `par` inside it.
+    fn solve_pass(&self, rhs: &mut [f64], par: Par) {
         let k = rhs.len() / self.n.max(1);
-        let mut scratch = MemBuffer::new(self.symbolic.solve_in_place_scratch::<f64>(k, Par::Seq));
+        let mut scratch = MemBuffer::new(self.symbolic.solve_in_place_scratch::<f64>(k, par));
         LltRef::new(&self.symbolic, &self.values).solve_in_place_with_conj(
             Conj::No,
             MatMut::from_column_major_slice_mut(rhs, self.n, k),
-            Par::Seq,
+            par,
             MemStack::new(&mut scratch),
         );
     }

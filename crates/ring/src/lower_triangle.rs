@@ -1,11 +1,12 @@
-//! The lower triangle of A + βB for symmetric sparse A and B (both triangles
+//! The lower triangle of αA + βB for symmetric sparse A and B (both triangles
 //! stored) in compressed sparse column form with 32-bit indices: the half of
 //! the matrix a sparse Cholesky factorisation reads, in an index width that
 //! halves the index memory of the factorisation's ordering and symbolic
-//! analysis. A shifted matrix K − σM is formed this way without a full copy.
+//! analysis. A shifted matrix K − σM, or the effective stiffness of an
+//! implicit time step, is formed this way without a full copy.
 
 use crate::error::RingError;
-use crate::sparse::CscMatrix;
+use crate::sparse::{CscMatrix, index_u32};
 
 /// A lower triangle (diagonal included) in compressed sparse column form
 /// with sorted `u32` row indices.
@@ -22,19 +23,17 @@ pub struct LowerTriangle {
 }
 
 impl LowerTriangle {
-    /// The lower triangle of `a` + β `b` for `sum` = Some((b, β)), else of
-    /// `a`: per column, the sorted entries of the two patterns merged. Fails
-    /// when the orders differ or when the order or the number of entries
-    /// exceeds `u32::MAX`.
-    pub fn of(a: &CscMatrix, sum: Option<(&CscMatrix, f64)>) -> Result<Self, RingError> {
+    /// The lower triangle of α `a` + β `b` for `sum` = Some((b, β)), else of
+    /// α `a`: per column, the sorted entries of the two patterns merged.
+    /// Fails when the orders differ or when the order or the number of
+    /// entries exceeds `u32::MAX`.
+    pub fn of(
+        a: &CscMatrix,
+        alpha: f64,
+        sum: Option<(&CscMatrix, f64)>,
+    ) -> Result<Self, RingError> {
         let n = a.n;
-        let too_large = |field: &'static str, value: usize| RingError::InvalidCount {
-            field,
-            value,
-            allowed: format!("must be at most {} for 32-bit indices", u32::MAX),
-        };
-        let index = |value: usize| u32::try_from(value).map_err(|_| too_large("matrix order", n));
-        index(n)?;
+        index_u32(n, "matrix order")?;
         if let Some((b, _)) = sum
             && b.n != n
         {
@@ -67,18 +66,19 @@ impl LowerTriangle {
                 let row = row_a.min(row_b);
                 let mut value = 0.0;
                 if row_a == row {
-                    value += a.values[p];
+                    value += alpha * a.values[p];
                     p += 1;
                 }
                 if row_b == row {
                     value += beta * b.values[q];
                     q += 1;
                 }
-                row_idx.push(index(row)?);
+                // a row index is below the order, so it fits as well
+                row_idx.push(row as u32);
                 values.push(value);
             }
             let entries = row_idx.len();
-            col_ptr.push(u32::try_from(entries).map_err(|_| too_large("matrix entries", entries))?);
+            col_ptr.push(index_u32(entries, "matrix entries")?);
         }
         Ok(LowerTriangle {
             n,
@@ -137,7 +137,7 @@ mod tests {
             |r, c| 0.5 - (r * c) as f64,
         );
         let beta = -0.75;
-        let lower = LowerTriangle::of(&a, Some((&b, beta))).unwrap();
+        let lower = LowerTriangle::of(&a, 1.0, Some((&b, beta))).unwrap();
         let (da, db) = (a.to_dense(), b.to_dense());
         let mut seen = vec![0.0; n * n];
         for c in 0..n {
@@ -156,7 +156,7 @@ mod tests {
                 );
             }
         }
-        let alone = LowerTriangle::of(&a, None).unwrap();
+        let alone = LowerTriangle::of(&a, 1.0, None).unwrap();
         assert_eq!(alone.values.len(), 8);
         assert_eq!(lower.values.len(), 10);
     }
@@ -165,6 +165,6 @@ mod tests {
     fn orders_must_agree() {
         let a = symmetric(3, &[(0, 0), (1, 1), (2, 2)], |_, _| 1.0);
         let b = symmetric(2, &[(0, 0), (1, 1)], |_, _| 1.0);
-        assert!(LowerTriangle::of(&a, Some((&b, 1.0))).is_err());
+        assert!(LowerTriangle::of(&a, 1.0, Some((&b, 1.0))).is_err());
     }
 }

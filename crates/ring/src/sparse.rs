@@ -75,20 +75,6 @@ impl CscMatrix {
         (0..self.n).map(|i| self.get(i, i)).collect()
     }
 
-    /// A matrix with the same pattern and values a·self + b·other (same pattern required).
-    pub fn linear_combination(&self, a: f64, other: &CscMatrix, b: f64) -> CscMatrix {
-        let values = self
-            .values
-            .iter()
-            .zip(other.values.iter())
-            .map(|(x, y)| a * x + b * y)
-            .collect();
-        CscMatrix {
-            values,
-            ..self.clone()
-        }
-    }
-
     /// Dense column-major copy (for small verification problems).
     pub fn to_dense(&self) -> Vec<f64> {
         let mut d = vec![0.0; self.n * self.n];
@@ -104,6 +90,16 @@ impl CscMatrix {
 /// xᵀ y.
 pub fn dot(x: &[f64], y: &[f64]) -> f64 {
     x.iter().zip(y.iter()).map(|(a, b)| a * b).sum()
+}
+
+/// `value` (an order or an entry count, named `field` in the error) as a
+/// 32-bit index, which the blocked products and the factorisation store.
+pub(crate) fn index_u32(value: usize, field: &'static str) -> Result<u32, crate::RingError> {
+    u32::try_from(value).map_err(|_| crate::RingError::InvalidCount {
+        field,
+        value,
+        allowed: format!("must be at most {} for 32-bit indices", u32::MAX),
+    })
 }
 
 #[cfg(test)]

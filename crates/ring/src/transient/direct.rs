@@ -58,9 +58,13 @@ impl DirectNewmark {
         let k = &model.system.stiffness;
         let m = &model.system.mass;
         let (w_m, w_c, w_k) = scheme.at_step(dt).effective_weights();
-        let effective = k.linear_combination(w_k + beta_s * w_c, m, w_m + alpha_per_s * w_c);
-        let effective_stiffness =
-            SparseCholesky::factor(&effective, "Newmark effective stiffness")?;
+        let effective_stiffness = SparseCholesky::factor_combination(
+            k,
+            w_k + beta_s * w_c,
+            m,
+            w_m + alpha_per_s * w_c,
+            "Newmark effective stiffness",
+        )?;
         Ok(DirectNewmark {
             alpha_per_s,
             beta_s,

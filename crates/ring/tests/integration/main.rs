@@ -5,3 +5,5 @@ mod plain_ring;
 mod toothed_mesh;
 mod toothed_modes;
 mod toothed_static;
+#[path = "../support/wind_testbench.rs"]
+mod wind_testbench;

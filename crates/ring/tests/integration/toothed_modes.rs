@@ -4,11 +4,9 @@
 //! model (vector-by-vector Gram–Schmidt within each block, one sparse
 //! product per vector, 64-bit indices throughout).
 
-use epicyclic_gear::{Gear, GearSpec, Material};
-use epicyclic_ring::RingModel;
+use crate::wind_testbench::wind_testbench_model;
 use epicyclic_ring::eigen::{LanczosOptions, lowest_modes};
-use epicyclic_ring::mesh::{MeshDensity, ToothedRingSpec};
-use epicyclic_ring::support::{SupportKind, SupportSpec};
+use epicyclic_ring::mesh::MeshDensity;
 
 /// The 50 lowest natural frequencies in Hz of this model, from
 /// `lowest_modes` with the default options at commit 9925387 (the last
@@ -66,47 +64,18 @@ const PREVIOUS_FREQUENCIES_HZ: [f64; 50] = [
     19634.861011304976,
 ];
 
-/// Z = 100, m = 4.5 mm, 20 mm rim, 30 mm face width, 8 spring supports of
-/// 1 GN/m, mesh refinement 1.
-fn wind_testbench_ring() -> RingModel {
-    let mut spec = GearSpec::internal(100, 4.5e-3, 20f64.to_radians(), 0.030);
-    spec.addendum_coefficient = 0.8;
-    let ring = ToothedRingSpec {
-        gear: Gear::new(spec).unwrap(),
-        rim_thickness_m: 0.020,
-        density: MeshDensity {
-            refinement: 1,
-            ..MeshDensity::default()
-        },
-        crack: None,
-    }
-    .mesh()
-    .unwrap();
-    let supports = SupportSpec::evenly_spaced(
-        8,
-        0.0,
-        0.0,
-        SupportKind::Springs {
-            radial_stiffness_n_per_m: 1e9,
-            tangential_stiffness_n_per_m: 1e9,
-        },
-    );
-    RingModel::new(
-        ring.mesh,
-        Material::STEEL,
-        0.030,
-        ring.outer_radius_m,
-        Some(&supports),
-        &[],
-    )
-    .unwrap()
-}
-
 /// The frequencies agree with the previous implementation's to 1e-10
-/// relative and the mode shapes are M-orthonormal to 1e-10.
+/// relative, every pair solves K x = λ M x to a relative residual
+/// ‖K x − λ M x‖/‖λ M x‖ of 1e-6 (a check of its own, independent of any
+/// earlier run; the solver's 1e-8 convergence test is on the shift-inverted
+/// operator in the M-norm, and a wrong pair has a residual of order 1) and
+/// the mode shapes are M-orthonormal to 1e-10.
 #[test]
 fn frequencies_match_the_previous_implementation() {
-    let model = wind_testbench_ring();
+    let model = wind_testbench_model(MeshDensity {
+        refinement: 1,
+        ..MeshDensity::default()
+    });
     let (k, m) = (&model.system.stiffness, &model.system.mass);
     assert_eq!(k.n, 24_000);
     let pairs = lowest_modes(k, m, 50, &LanczosOptions::default()).unwrap();
@@ -121,9 +90,15 @@ fn frequencies_match_the_previous_implementation() {
         pairs.steps
     );
     assert!(difference < 1e-10, "{difference}");
-    let mut mx = vec![0.0; k.n];
+    let (mut kx, mut mx) = (vec![0.0; k.n], vec![0.0; k.n]);
+    let norm = |v: &[f64]| v.iter().map(|a| a * a).sum::<f64>().sqrt();
     for (i, xi) in pairs.vectors.iter().enumerate() {
+        k.mul_vec(xi, &mut kx);
         m.mul_vec(xi, &mut mx);
+        let lambda = pairs.eigenvalues[i];
+        let residual: Vec<f64> = kx.iter().zip(&mx).map(|(a, b)| a - lambda * b).collect();
+        let relative = norm(&residual) / (lambda.abs() * norm(&mx));
+        assert!(relative < 1e-6, "mode {i}: residual {relative:.2e}");
         for (j, xj) in pairs.vectors.iter().enumerate() {
             let product: f64 = xj.iter().zip(&mx).map(|(a, b)| a * b).sum();
             let expected = if i == j { 1.0 } else { 0.0 };
