@@ -16,21 +16,12 @@ import time
 import numpy as np
 from pysdkit.utils import fast_kurtogram
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from peers import FS_HZ as FS, test_signal  # noqa: E402  (the signal of bench/peers.py)
+
 NLEVEL = 8
-FS = 20_000.0
 N = 2**20
 REPEATS = 5
-
-
-def test_signal() -> np.ndarray:
-    """Gaussian noise plus decaying 4 kHz bursts every 10 ms (seeded)."""
-    rng = np.random.default_rng(20070101)
-    x = rng.normal(scale=0.5, size=N)
-    t = np.arange(400) / FS
-    burst = np.exp(-800.0 * t) * np.sin(2 * np.pi * 4000.0 * t)
-    for start in range(0, N - burst.size, 200):
-        x[start : start + burst.size] += burst
-    return x
 
 
 def run_ours(ours: str, signal_path: str, matrix_path: str, threads):
@@ -56,7 +47,7 @@ def run_ours(ours: str, signal_path: str, matrix_path: str, threads):
 
 def main() -> None:
     work, ours = sys.argv[1], sys.argv[2]
-    x = test_signal()
+    x = test_signal(N)
     signal_path = f"{work}/signal.npy"
     np.save(signal_path, x)
     settings = {1: "1 thread", None: f"all {os.cpu_count()} cores"}

@@ -13,7 +13,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().collect();
     if args.len() < 5 {
         return Err(
-            "usage: fast_kurtogram INPUT.npy FS_HZ NLEVEL keep-mean|remove-mean [MATRIX_OUT.npy]"
+            "usage: fast_kurtogram INPUT.npy FS_HZ NLEVEL keep-mean|remove-mean [MATRIX_OUT.f64]"
                 .into(),
         );
     }

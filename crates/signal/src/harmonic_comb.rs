@@ -68,7 +68,6 @@ pub fn best_comb_scale(
     let steps = ((high - low) / step).ceil() as usize;
     let (scale, best) = (0..=steps)
         .map(|i| low + i as f64 * step)
-        .chain([1.0])
         .map(|s| (s, harmonic_sum(s)))
         .fold((1.0, nominal), |best, candidate| {
             if candidate.1 > best.1 {

@@ -109,15 +109,17 @@ pub fn resample_band_limited(
     if from_hz == to_hz {
         return Ok(samples.to_vec());
     }
-    let band_limited = if to_hz < from_hz {
-        anti_alias_low_pass(samples, from_hz, pass_fraction * to_hz, 0.5 * to_hz)?
+    let filtered;
+    let band_limited: &[f64] = if to_hz < from_hz {
+        filtered = anti_alias_low_pass(samples, from_hz, pass_fraction * to_hz, 0.5 * to_hz)?;
+        &filtered
     } else {
-        samples.to_vec()
+        samples
     };
     let ratio = from_hz / to_hz;
     let count = ((samples.len() - 1) as f64 / ratio).floor() as usize + 1;
     Ok((0..count)
-        .map(|k| sinc_at(&band_limited, k as f64 * ratio, false))
+        .map(|k| sinc_at(band_limited, k as f64 * ratio, false))
         .collect())
 }
 

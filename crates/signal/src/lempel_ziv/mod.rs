@@ -105,22 +105,6 @@ pub fn lempel_ziv(samples: &[f64], levels: usize) -> Result<LempelZiv, SignalErr
 mod tests {
     use super::*;
 
-    fn bits(text: &str) -> Vec<u8> {
-        text.bytes().map(|b| b - b'0').collect()
-    }
-
-    #[test]
-    fn classic_sequences_of_kaspar_and_schuster() {
-        // Counts from Kaspar & Schuster (1987), Phys. Rev. A 36:842.
-        assert_eq!(lz76_count(&bits("1001111011000010")), 6);
-        assert_eq!(lz76_count(&bits("0001101001000101")), 6);
-        assert_eq!(lz76_count(&bits("1010101010101010")), 3);
-        assert_eq!(lz76_count(&bits("0000000000000000")), 2);
-        assert_eq!(lz76_count::<u8>(&[]), 0);
-        assert_eq!(lz76_count(&[1u8]), 1);
-        assert_eq!(lz76_count(&[1u8, 0]), 2);
-    }
-
     #[test]
     fn normalisation_needs_two_symbols_and_an_alphabet_of_two() {
         assert!(normalised_complexity(3, 1, 2).is_err());

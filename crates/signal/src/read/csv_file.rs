@@ -3,7 +3,7 @@
 //! column named `time`, `t` or `time_s` (seconds, uniform spacing) gives the
 //! sampling rate.
 
-use super::{Column, LoadedSignal, read_error};
+use super::{Column, LoadedSignal, rate_from_times, read_error};
 use crate::error::SignalError;
 
 const TIME_NAMES: [&str; 3] = ["time", "t", "time_s"];
@@ -92,22 +92,4 @@ pub fn read_csv_bytes(
         samples,
         sampling_rate_hz,
     })
-}
-
-fn rate_from_times(times: &[f64], source: &str) -> Result<f64, SignalError> {
-    let n = times.len();
-    let step = (times[n - 1] - times[0]) / (n - 1) as f64;
-    let uniform = step.is_finite()
-        && step > 0.0
-        && times
-            .windows(2)
-            .all(|w| ((w[1] - w[0]) - step).abs() <= 1e-6 * step);
-    if uniform {
-        Ok(1.0 / step)
-    } else {
-        Err(read_error(
-            source,
-            "the time column is not uniformly increasing; give the sampling rate instead",
-        ))
-    }
 }

@@ -90,6 +90,34 @@ pub fn read_signal(path: &Path, column: &Column) -> Result<LoadedSignal, SignalE
     read_bytes(&bytes, format, column, &path.display().to_string())
 }
 
+/// The sampling rate of the sample instants `times` (s): one over their
+/// spacing, which must be uniform to one part in 10⁶ and positive (a CSV
+/// time column, a run folder's `time_s.npy`); `source` names them in the
+/// error.
+pub fn rate_from_times(times: &[f64], source: &str) -> Result<f64, SignalError> {
+    let n = times.len();
+    if n < 2 {
+        return Err(read_error(
+            source,
+            format!("{n} sample instants give no sampling rate; at least 2 are needed"),
+        ));
+    }
+    let step = (times[n - 1] - times[0]) / (n - 1) as f64;
+    let uniform = step.is_finite()
+        && step > 0.0
+        && times
+            .windows(2)
+            .all(|w| ((w[1] - w[0]) - step).abs() <= 1e-6 * step);
+    if uniform {
+        Ok(1.0 / step)
+    } else {
+        Err(read_error(
+            source,
+            "the sample instants are not uniformly increasing; give the sampling rate instead",
+        ))
+    }
+}
+
 fn read_error(source: &str, message: impl Into<String>) -> SignalError {
     SignalError::Read {
         path: source.to_string(),

@@ -222,9 +222,9 @@ pub fn read_npy_bytes(
 /// array is one row.
 pub fn read_npy_row(bytes: &[u8], row: usize, source: &str) -> Result<Vec<f64>, SignalError> {
     let array = parse(bytes, source)?;
-    let (channels, length) = match array.shape.as_slice() {
-        [n] => (1, *n),
-        _ => (array.rows, array.columns),
+    let (channels, length, one_dimensional) = match array.shape.as_slice() {
+        [n] => (1, *n, true),
+        _ => (array.rows, array.columns, false),
     };
     if row >= channels {
         return Err(SignalError::out_of_range(
@@ -234,9 +234,12 @@ pub fn read_npy_row(bytes: &[u8], row: usize, source: &str) -> Result<Vec<f64>, 
         ));
     }
     Ok((0..length)
-        .map(|k| match array.shape.as_slice() {
-            [_] => array.element(k, 0),
-            _ => array.element(row, k),
+        .map(|k| {
+            if one_dimensional {
+                array.element(k, 0)
+            } else {
+                array.element(row, k)
+            }
         })
         .collect())
 }

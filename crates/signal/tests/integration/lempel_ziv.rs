@@ -188,6 +188,25 @@ fn mfpt_records_match_the_quadratic_count() {
     }
 }
 
+/// Where [`MFPT_COUNTS`] come from: the quadratic count on the whole
+/// records (about 90 s in the test profile, so run on request:
+/// `cargo test -p epicyclic-signal -- --ignored`).
+#[test]
+#[ignore]
+fn mfpt_counts_are_those_of_the_quadratic_count_on_the_whole_records() {
+    for (record, counts) in MFPT_COUNTS {
+        let signal = load_real(record);
+        for (levels, count) in counts {
+            let symbols = symbolise(&signal, levels).expect("finite record");
+            assert_eq!(
+                kaspar_schuster_count(&symbols),
+                count,
+                "{record}, {levels} levels"
+            );
+        }
+    }
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(48))]
 

@@ -4,11 +4,24 @@
 use epicyclic_signal::error::SignalError;
 use epicyclic_signal::indicators::StatisticalIndicators;
 use epicyclic_signal::lempel_ziv::{lempel_ziv, lz76_count, normalised_complexity};
-use epicyclic_signal::read::{Column, Format, read_bytes};
+use epicyclic_signal::read::{Column, Format, rate_from_times, read_bytes, read_npy_row};
 use epicyclic_signal::{FastKurtogram, KurtogramOptions};
 use proptest::prelude::*;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
+
+/// A `.npy` version 1.0 file (NumPy's `numpy.lib.format`): the magic, the
+/// header dictionary with `descr`, `fortran_order` and `shape` (the text
+/// given, unchecked), then `payload`.
+fn npy_file(descr: &str, fortran: bool, shape: &str, payload: &[u8]) -> Vec<u8> {
+    let order = if fortran { "True" } else { "False" };
+    let header = format!("{{'descr': '{descr}', 'fortran_order': {order}, 'shape': {shape}, }}\n");
+    let mut bytes = b"\x93NUMPY\x01\x00".to_vec();
+    bytes.extend_from_slice(&(header.len() as u16).to_le_bytes());
+    bytes.extend_from_slice(header.as_bytes());
+    bytes.extend_from_slice(payload);
+    bytes
+}
 
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(64))]
@@ -72,11 +85,7 @@ proptest! {
         descr in "[<>|=]?[a-z][0-9]{1,2}",
         tail in proptest::collection::vec(any::<u8>(), 0..64),
     ) {
-        let header = format!("{{'descr': '{descr}', 'fortran_order': False, 'shape': {shape}, }}\n");
-        let mut bytes = b"\x93NUMPY\x01\x00".to_vec();
-        bytes.extend_from_slice(&(header.len() as u16).to_le_bytes());
-        bytes.extend_from_slice(header.as_bytes());
-        bytes.extend_from_slice(&tail);
+        let bytes = npy_file(&descr, false, &shape, &tail);
         let _ = read_bytes(&bytes, Format::Npy, &Column::First, "corrupted");
     }
 
@@ -171,13 +180,11 @@ fn degenerate_signals_give_typed_errors_naming_the_problem() {
 #[test]
 fn readers_parse_each_format() {
     // .npy int16, 2-D, second column.
-    let header = "{'descr': '<i2', 'fortran_order': False, 'shape': (3, 2), }\n";
-    let mut npy = b"\x93NUMPY\x01\x00".to_vec();
-    npy.extend_from_slice(&(header.len() as u16).to_le_bytes());
-    npy.extend_from_slice(header.as_bytes());
-    for v in [1i16, -2, 3, -4, 5, -6] {
-        npy.extend_from_slice(&v.to_le_bytes());
-    }
+    let payload: Vec<u8> = [1i16, -2, 3, -4, 5, -6]
+        .iter()
+        .flat_map(|v| v.to_le_bytes())
+        .collect();
+    let npy = npy_file("<i2", false, "(3, 2)", &payload);
     let column = read_bytes(&npy, Format::Npy, &Column::Index(1), "npy").unwrap();
     assert_eq!(column.samples, vec![-2.0, -4.0, -6.0]);
     assert!(read_bytes(&npy, Format::Npy, &Column::Index(2), "npy").is_err());
@@ -206,6 +213,12 @@ fn readers_parse_each_format() {
     let plain = read_bytes(b"1\n2\n3\n", Format::Csv, &Column::Index(0), "csv").unwrap();
     assert_eq!(plain.samples, vec![1.0, 2.0, 3.0]);
     assert_eq!(plain.sampling_rate_hz, None);
+    // the rate of a run folder's instants: one over their uniform spacing
+    let instants: Vec<f64> = (0..5).map(|k| k as f64 / 8750.0).collect();
+    assert!((rate_from_times(&instants, "time_s").unwrap() - 8750.0).abs() < 1e-6);
+    for bad in [&[0.0][..], &[0.0, 0.1, 0.3], &[0.2, 0.1]] {
+        assert!(rate_from_times(bad, "time_s").is_err(), "{bad:?}");
+    }
 
     // WAV, 16-bit stereo, second channel.
     let wav = read_bytes(&small_wav(), Format::Wav, &Column::Index(1), "wav").unwrap();
@@ -220,18 +233,43 @@ fn readers_parse_each_format() {
 #[test]
 fn a_wide_array_is_refused_unless_a_column_is_named() {
     let (rows, columns) = (3usize, 2000usize);
-    let header =
-        format!("{{'descr': '<f8', 'fortran_order': False, 'shape': ({rows}, {columns}), }}");
-    let padding = 64 - (10 + header.len() + 1) % 64;
-    let header = format!("{header}{}\n", " ".repeat(padding % 64));
-    let mut bytes = b"\x93NUMPY\x01\x00".to_vec();
-    bytes.extend_from_slice(&(header.len() as u16).to_le_bytes());
-    bytes.extend_from_slice(header.as_bytes());
-    for k in 0..rows * columns {
-        bytes.extend_from_slice(&(k as f64).to_le_bytes());
-    }
+    let payload: Vec<u8> = (0..rows * columns)
+        .flat_map(|k| (k as f64).to_le_bytes())
+        .collect();
+    let bytes = npy_file("<f8", false, &format!("({rows}, {columns})"), &payload);
     let err = read_bytes(&bytes, Format::Npy, &Column::First, "strain.npy").unwrap_err();
     assert!(err.to_string().contains("more columns than rows"), "{err}");
     let named = read_bytes(&bytes, Format::Npy, &Column::Index(5), "strain.npy").unwrap();
     assert_eq!(named.samples, vec![5.0, 2005.0, 4005.0]);
+}
+
+/// A row of a channels × samples array (a run folder's `strain.npy`) in C
+/// and in Fortran order, a 1-D array as its one row, and a row the array
+/// does not have.
+#[test]
+fn a_row_of_a_channels_by_samples_array_is_read_in_either_order() {
+    // the 2 × 3 matrix [[0, 1, 2], [10, 11, 12]]
+    let words =
+        |values: &[f64]| -> Vec<u8> { values.iter().flat_map(|v| v.to_le_bytes()).collect() };
+    let c_order = npy_file(
+        "<f8",
+        false,
+        "(2, 3)",
+        &words(&[0.0, 1.0, 2.0, 10.0, 11.0, 12.0]),
+    );
+    let fortran = npy_file(
+        "<f8",
+        true,
+        "(2, 3)",
+        &words(&[0.0, 10.0, 1.0, 11.0, 2.0, 12.0]),
+    );
+    for bytes in [&c_order, &fortran] {
+        assert_eq!(read_npy_row(bytes, 1, "m").unwrap(), vec![10.0, 11.0, 12.0]);
+        assert_eq!(read_npy_row(bytes, 0, "m").unwrap(), vec![0.0, 1.0, 2.0]);
+        let err = read_npy_row(bytes, 2, "m").unwrap_err();
+        assert!(err.to_string().contains("the array has 2 rows"), "{err}");
+    }
+    let vector = npy_file("<f8", false, "(3,)", &words(&[4.0, 5.0, 6.0]));
+    assert_eq!(read_npy_row(&vector, 0, "v").unwrap(), vec![4.0, 5.0, 6.0]);
+    assert!(read_npy_row(&vector, 1, "v").is_err());
 }
