@@ -7,7 +7,7 @@
 use crate::config::{Config, ConfigSource, load};
 use crate::error::Error;
 use crate::signal_analysis::SignalInput;
-use epicyclic_signal::read::{Column, read_npy_bytes, read_npy_row};
+use epicyclic_signal::read::{Column, rate_from_times, read_npy_bytes, read_npy_row};
 use std::path::{Path, PathBuf};
 
 /// One gauge's strain from a run folder, with the run's configuration.
@@ -86,21 +86,7 @@ pub fn read_run_gauge(folder: &Path, gauge_tooth: Option<usize>) -> Result<RunGa
         &time_path.display().to_string(),
     )?
     .samples;
-    let sampling_rate_hz = match (time.first(), time.last()) {
-        (Some(first), Some(last)) if time.len() > 1 && last > first => {
-            (time.len() - 1) as f64 / (last - first)
-        }
-        _ => {
-            return Err(Error::invalid(
-                "time_s",
-                format!("{} instants", time.len()),
-                format!(
-                    "at least two increasing instants in {}",
-                    time_path.display()
-                ),
-            ));
-        }
-    };
+    let sampling_rate_hz = rate_from_times(&time, &time_path.display().to_string())?;
     let (strain_path, strain_bytes) = read_file(folder, "strain.npy")?;
     let samples = read_npy_row(&strain_bytes, row, &strain_path.display().to_string())?;
     if samples.len() != time.len() {

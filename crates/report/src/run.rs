@@ -10,8 +10,14 @@ use crate::output::{ArrayInfo, OutputDir};
 use crate::plot::{LineChart, Series, save_figure, with_config_operating_point};
 use epicyclic::config::Config;
 use epicyclic::pipeline::{DynamicsSource, Pipeline, RunOutcome, StageTimings, StrainRun};
+use epicyclic_signal::read::rate_from_times;
 use serde::Serialize;
 use std::path::Path;
+
+/// The sampling rate of a run's strain instants.
+fn rate_of(time_s: &[f64]) -> Result<f64, Error> {
+    rate_from_times(time_s, "time_s").map_err(|e| Error::Engine(e.into()))
+}
 
 /// Strain statistics of one gauge, µε.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -144,17 +150,6 @@ fn teeth_figure(config: &Config, run: &StrainRun) -> Option<LineChart> {
     })
 }
 
-/// Samples per second of the uniform instants `time_s` (1 for fewer than
-/// two instants).
-fn rate_of(time_s: &[f64]) -> f64 {
-    match (time_s.first(), time_s.last()) {
-        (Some(first), Some(last)) if time_s.len() > 1 && last > first => {
-            (time_s.len() - 1) as f64 / (last - first)
-        }
-        _ => 1.0,
-    }
-}
-
 fn write_strain(
     out: &mut OutputDir,
     prefix: &str,
@@ -172,7 +167,7 @@ fn write_strain(
             ),
         )
         .dimensions(&["gauge", "time"])
-        .sampled(rate_of(&run.time_s), "time_s"),
+        .sampled(rate_of(&run.time_s)?, "time_s"),
         &[run.strain.len(), run.time_s.len()],
         &flat,
     )?;
@@ -198,7 +193,7 @@ pub fn run_and_write(
         dir.write_config_echo(&text)?;
     }
     let s = &outcome.strain;
-    let rate_hz = rate_of(&s.time_s);
+    let rate_hz = rate_of(&s.time_s)?;
     dir.write_array(
         ArrayInfo::new("time_s", "s", "instant of each strain sample")
             .dimensions(&["time"])

@@ -30,8 +30,8 @@ pub(super) fn encode(arrays: &[StoredArray]) -> Result<Vec<u8>, Error> {
                     .f64_field("i")
                     .build()
                     .map_err(|e| failed(e.to_string()))?;
-                let bytes: Vec<u8> = interleaved.iter().flat_map(|v| v.to_le_bytes()).collect();
-                dataset.with_compound_data(complex, bytes, (interleaved.len() / 2) as u64)
+                let values = (interleaved.len() / 2) as u64;
+                dataset.with_compound_data(complex, array.data.le_bytes(), values)
             }
         };
         dataset

@@ -36,12 +36,32 @@ enum ArrayData {
 }
 
 impl ArrayData {
-    /// NumPy's name of the element type, as in `.npy` and the manifest.
+    /// NumPy's name of the element type, as in the manifest.
     fn dtype(&self) -> &'static str {
         match self {
             ArrayData::Real(_) => "float64",
             ArrayData::Integer(_) => "int64",
             ArrayData::Complex(_) => "complex128",
+        }
+    }
+
+    /// The element type as a `.npy` header names it (little-endian).
+    fn npy_descr(&self) -> &'static str {
+        match self {
+            ArrayData::Real(_) => "<f8",
+            ArrayData::Integer(_) => "<i8",
+            ArrayData::Complex(_) => "<c16",
+        }
+    }
+
+    /// The elements as little-endian bytes in C order (a complex value as
+    /// its real then its imaginary part).
+    fn le_bytes(&self) -> Vec<u8> {
+        match self {
+            ArrayData::Real(values) | ArrayData::Complex(values) => {
+                values.iter().flat_map(|v| v.to_le_bytes()).collect()
+            }
+            ArrayData::Integer(values) => values.iter().flat_map(|v| v.to_le_bytes()).collect(),
         }
     }
 }
@@ -141,8 +161,7 @@ impl OutputDir {
         data: &[f64],
     ) -> Result<PathBuf, Error> {
         check_shape(&info.name, shape, data.len())?;
-        let bytes = npy::encode_f64(shape, data);
-        self.store(info, shape, ArrayData::Real(data.to_vec()), &bytes)
+        self.store(info, shape, ArrayData::Real(data.to_vec()))
     }
 
     /// Writes an integer array (tooth numbers, nodal diameters, counts)
@@ -155,8 +174,7 @@ impl OutputDir {
         data: &[i64],
     ) -> Result<PathBuf, Error> {
         check_shape(&info.name, shape, data.len())?;
-        let bytes = npy::encode_i64(shape, data);
-        self.store(info, shape, ArrayData::Integer(data.to_vec()), &bytes)
+        self.store(info, shape, ArrayData::Integer(data.to_vec()))
     }
 
     /// Writes a complex array given as interleaved (re, im) pairs as
@@ -177,28 +195,22 @@ impl OutputDir {
                 actual: interleaved.len(),
             });
         }
-        let bytes = npy::encode_c128(shape, interleaved);
-        self.store(
-            info,
-            shape,
-            ArrayData::Complex(interleaved.to_vec()),
-            &bytes,
-        )
+        self.store(info, shape, ArrayData::Complex(interleaved.to_vec()))
     }
 
-    /// Checks `info` against `shape`, writes the `.npy` bytes and keeps the
-    /// array for `results.h5`.
+    /// Checks `info` against `shape`, writes `NAME.npy` and keeps the array
+    /// for `results.h5`.
     fn store(
         &mut self,
         info: ArrayInfo,
         shape: &[usize],
         data: ArrayData,
-        npy_bytes: &[u8],
     ) -> Result<PathBuf, Error> {
         check_name(&info.name)?;
         self.check_new(&info.name)?;
         info.check(shape)?;
-        let path = self.write_bytes(&format!("{}.npy", info.name), npy_bytes)?;
+        let npy_bytes = npy::encode(data.npy_descr(), shape, &data.le_bytes());
+        let path = self.write_bytes(&format!("{}.npy", info.name), &npy_bytes)?;
         self.arrays.push(StoredArray {
             info,
             shape: shape.to_vec(),

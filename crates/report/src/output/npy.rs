@@ -2,33 +2,12 @@
 //! `<c16`, C order), following the format description in NumPy's
 //! `numpy.lib.format`.
 
-/// Encodes a real array as `.npy` bytes.
-pub(super) fn encode_f64(shape: &[usize], data: &[f64]) -> Vec<u8> {
-    let mut bytes = header("<f8", shape);
-    bytes.reserve(data.len() * 8);
-    for value in data {
-        bytes.extend_from_slice(&value.to_le_bytes());
-    }
-    bytes
-}
-
-/// Encodes an integer array as `.npy` bytes (`int64`).
-pub(super) fn encode_i64(shape: &[usize], data: &[i64]) -> Vec<u8> {
-    let mut bytes = header("<i8", shape);
-    bytes.reserve(data.len() * 8);
-    for value in data {
-        bytes.extend_from_slice(&value.to_le_bytes());
-    }
-    bytes
-}
-
-/// Encodes a complex array given as interleaved (re, im) pairs as `.npy` bytes.
-pub(super) fn encode_c128(shape: &[usize], interleaved: &[f64]) -> Vec<u8> {
-    let mut bytes = header("<c16", shape);
-    bytes.reserve(interleaved.len() * 8);
-    for value in interleaved {
-        bytes.extend_from_slice(&value.to_le_bytes());
-    }
+/// Encodes an array of NumPy type `descr` (`<f8`, `<i8`, `<c16`) and
+/// shape `shape` whose little-endian element bytes are `data` as `.npy`
+/// bytes.
+pub(super) fn encode(descr: &str, shape: &[usize], data: &[u8]) -> Vec<u8> {
+    let mut bytes = header(descr, shape);
+    bytes.extend_from_slice(data);
     bytes
 }
 
