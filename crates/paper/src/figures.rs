@@ -367,7 +367,7 @@ fn strain_chart(
         title: title.to_string(),
         x_label: "time (s)".into(),
         y_label: "root strain (µε)".into(),
-        reference_series: (series.len() > 1).then_some(0),
+        reference_series: Some(0),
         series,
         ..LineChart::default()
     })

@@ -68,10 +68,7 @@ impl StrainCase {
 
     /// Sampling rate of the strain history, Hz.
     pub fn sampling_rate_hz(&self) -> f64 {
-        match self.strain.time_s.as_slice() {
-            [t0, t1, ..] if t1 > t0 => 1.0 / (t1 - t0),
-            _ => 0.0,
-        }
+        self.strain.sampling_rate_hz()
     }
 }
 

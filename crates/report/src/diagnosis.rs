@@ -231,7 +231,7 @@ pub fn write_diagnosis(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::plot::svg_check::{circles, frame, inside, polylines, texts};
+    use crate::plot::svg_check::{circles, frame, inside, polylines, render, texts};
     use epicyclic_diagnosis::calibration::curve::{CurvePoint, Trend};
 
     #[test]
@@ -254,10 +254,7 @@ mod tests {
         };
         let chart = curve_chart(&curve, "lempel_ziv", 0.327, 1.37, [1.1, 1.6], Some(600.0));
         assert!(chart.title.contains("600 r/min"), "{}", chart.title);
-        let dir = tempfile::tempdir().unwrap();
-        let out = OutputDir::create(dir.path().join("run")).unwrap();
-        save_figure(&out, "index_vs_depth", &chart).unwrap();
-        let svg = std::fs::read_to_string(out.file("index_vs_depth.svg").unwrap()).unwrap();
+        let (svg, _) = render(&chart);
         let plot = frame(&svg);
         // Nothing drawn for the data collapses to a point.
         for line in polylines(&svg) {

@@ -187,7 +187,7 @@ pub fn write_dynamics(config: &Config, result: &DynamicsRun, out: &Path) -> Resu
             ),
             x_label: "time (s)".into(),
             y_label: "dynamic mesh force (N)".into(),
-            reference_series: (result.responses.len() > 1).then_some(0),
+            reference_series: Some(0),
             series: force_series,
             ..LineChart::default()
         },
@@ -232,7 +232,7 @@ pub fn write_dynamics(config: &Config, result: &DynamicsRun, out: &Path) -> Resu
             ),
             x_label: "frequency (Hz)".into(),
             y_label: "amplitude (N)".into(),
-            reference_series: (result.responses.len() > 1).then_some(0),
+            reference_series: Some(0),
             series: spectrum_series,
             markers,
             x_range: Some((0.0, upper)),

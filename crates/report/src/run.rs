@@ -10,14 +10,8 @@ use crate::output::{ArrayInfo, OutputDir};
 use crate::plot::{LineChart, Series, save_figure, with_config_operating_point};
 use epicyclic::config::Config;
 use epicyclic::pipeline::{DynamicsSource, Pipeline, RunOutcome, StageTimings, StrainRun};
-use epicyclic_signal::read::rate_from_times;
 use serde::Serialize;
 use std::path::Path;
-
-/// The sampling rate of a run's strain instants.
-fn rate_of(time_s: &[f64]) -> Result<f64, Error> {
-    rate_from_times(time_s, "time_s").map_err(|e| Error::Engine(e.into()))
-}
 
 /// Strain statistics of one gauge, µε.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -116,7 +110,7 @@ fn time_figure(config: &Config, run: &StrainRun, healthy: Option<&StrainRun>) ->
         x_label: "time (s)".into(),
         y_label: "strain (µε)".into(),
         series,
-        reference_series: healthy.map(|_| 0),
+        reference_series: Some(0),
         ..LineChart::default()
     }
 }
@@ -156,6 +150,7 @@ fn write_strain(
     what: &str,
     run: &StrainRun,
 ) -> Result<(), Error> {
+    let rate_hz = run.sampling_rate_hz();
     let flat: Vec<f64> = run.strain.iter().flatten().copied().collect();
     out.write_array(
         ArrayInfo::new(
@@ -167,7 +162,7 @@ fn write_strain(
             ),
         )
         .dimensions(&["gauge", "time"])
-        .sampled(rate_of(&run.time_s)?, "time_s"),
+        .sampled(rate_hz, "time_s"),
         &[run.strain.len(), run.time_s.len()],
         &flat,
     )?;
@@ -193,7 +188,7 @@ pub fn run_and_write(
         dir.write_config_echo(&text)?;
     }
     let s = &outcome.strain;
-    let rate_hz = rate_of(&s.time_s)?;
+    let rate_hz = s.sampling_rate_hz();
     dir.write_array(
         ArrayInfo::new("time_s", "s", "instant of each strain sample")
             .dimensions(&["time"])
@@ -303,7 +298,7 @@ pub fn run_and_write(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::plot::svg_check::{frame, inside, polylines, texts};
+    use crate::plot::svg_check::{frame, inside, polylines, render, texts};
     use epicyclic::config::{ConfigSource, load};
 
     /// Gauges at teeth 1–25, a strain pulse travelling along them.
@@ -326,13 +321,6 @@ mod tests {
         }
     }
 
-    fn svg_of(chart: &LineChart) -> String {
-        let dir = tempfile::tempdir().unwrap();
-        let out = OutputDir::create(dir.path().join("run")).unwrap();
-        save_figure(&out, "figure", chart).unwrap();
-        std::fs::read_to_string(out.file("figure.svg").unwrap()).unwrap()
-    }
-
     #[test]
     fn the_root_strain_figure_keeps_the_healthy_trace_visible_and_names_the_operating_point() {
         let config = load(&ConfigSource::Preset("wind-testbench".into())).unwrap();
@@ -347,7 +335,7 @@ mod tests {
             "{}",
             chart.title
         );
-        let svg = svg_of(&chart);
+        let (svg, _) = render(&chart);
         let plot = frame(&svg);
         let data: Vec<_> = polylines(&svg)
             .into_iter()
@@ -372,7 +360,7 @@ mod tests {
         let config = load(&ConfigSource::Preset("wind-testbench".into())).unwrap();
         let chart = teeth_figure(&config, &strain_run(1.0)).unwrap();
         assert!(chart.title.contains("600 r/min"), "{}", chart.title);
-        let svg = svg_of(&chart);
+        let (svg, _) = render(&chart);
         let plot = frame(&svg);
         let teeth: Vec<String> = texts(&svg)
             .into_iter()

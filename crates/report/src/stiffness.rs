@@ -64,7 +64,7 @@ fn mesh_figure(
         x_label: "time (ms)".into(),
         y_label: "mesh stiffness (10⁹ N/m)".into(),
         series,
-        reference_series: cracked.map(|_| 0),
+        reference_series: Some(0),
         ..LineChart::default()
     }
 }
@@ -189,10 +189,10 @@ pub fn write_stiffness(config: &Config, result: &StiffnessRun, out: &Path) -> Re
         let numbering = &result.models.numbering;
         let teeth: Vec<i64> = split
             .iter()
-            .flat_map(|s| {
-                s.tooth_index.iter().enumerate().map(|(k, &t)| {
-                    let in_contact = usize::from(s.pairs_in_contact[k / slots]);
-                    if k % slots < in_contact {
+            .flat_map(|s| s.tooth_index.chunks(slots.max(1)).zip(&s.pairs_in_contact))
+            .flat_map(|(sample, &in_contact)| {
+                sample.iter().enumerate().map(move |(slot, &t)| {
+                    if slot < usize::from(in_contact) {
                         numbering.fe_tooth(i64::from(t)) as i64 + 1
                     } else {
                         0

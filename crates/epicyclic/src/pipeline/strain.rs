@@ -35,6 +35,17 @@ pub struct StrainRun {
     pub planet_pass_period_s: f64,
 }
 
+impl StrainRun {
+    /// Sampling rate of the strain history, Hz (one over its time step; 0
+    /// for fewer than two samples).
+    pub fn sampling_rate_hz(&self) -> f64 {
+        match self.time_s.as_slice() {
+            [t0, t1, ..] if t1 > t0 => 1.0 / (t1 - t0),
+            _ => 0.0,
+        }
+    }
+}
+
 /// Largest memory the response of one run may take (the strain histories
 /// and the load history), bytes: a run that would need more is refused
 /// before anything is built, rather than aborting on an allocation.

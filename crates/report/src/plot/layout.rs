@@ -6,10 +6,10 @@ use super::geometry::{BackendCoord, PixelRect};
 
 /// Horizontal gap kept between two labels of the same row and between a
 /// label and its marker line, pixels.
-pub(crate) const LABEL_GAP: f64 = 6.0;
+const LABEL_GAP: f64 = 6.0;
 
 /// Most rows of marker labels; a label that fits in none is left out.
-pub(crate) const LABEL_ROWS: usize = 4;
+const LABEL_ROWS: usize = 4;
 
 /// Boxes for labels of `sizes` (width, height) belonging to vertical lines
 /// at pixel x `anchors`, in rows from the top of `frame` down. Going from

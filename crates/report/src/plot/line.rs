@@ -66,7 +66,7 @@ pub struct LineChart {
     /// Index into `series` of the reference curve (e.g. the healthy one
     /// among cracked ones): drawn last, on top, as a thin black line, with
     /// the other curves wider beneath it, so that a curve lying on it
-    /// cannot hide it.
+    /// cannot hide it. Ignored when it is the only curve (or not one).
     pub reference_series: Option<usize>,
     /// Explicit x range; the data range when `None`.
     pub x_range: Option<(f64, f64)>,
@@ -159,9 +159,15 @@ impl LineChart {
         series.chain(self.points.iter().map(|p| p.y))
     }
 
+    /// The reference curve, when there are others to draw beneath it.
+    fn reference(&self) -> Option<usize> {
+        self.reference_series
+            .filter(|&r| r < self.series.len() && self.series.len() > 1)
+    }
+
     /// Colour and stroke width of series `index`.
     fn series_style(&self, index: usize) -> (RGBColor, u32) {
-        match self.reference_series {
+        match self.reference() {
             Some(reference) if reference == index => (REFERENCE_COLOUR, 1),
             Some(_) => (PALETTE[index % PALETTE.len()], 3),
             None => (PALETTE[index % PALETTE.len()], 2),
@@ -174,10 +180,11 @@ impl LineChart {
 
     /// Series indices in drawing order: the reference last.
     fn drawing_order(&self) -> Vec<usize> {
+        let reference = self.reference();
         let mut order: Vec<usize> = (0..self.series.len())
-            .filter(|&i| Some(i) != self.reference_series)
+            .filter(|&i| Some(i) != reference)
             .collect();
-        order.extend(self.reference_series.filter(|&r| r < self.series.len()));
+        order.extend(reference);
         order
     }
 
@@ -419,6 +426,8 @@ impl Figure for LineChart {
             .iter()
             .map(|m| text_size(root, &m.label, MARKER_FONT))
             .collect::<Result<Vec<_>, _>>()?;
+        // declared before the first chart, which the drawn chart may be
+        let split;
         let first = build_chart(&body, ranges)?;
         let first_scene = self.scene(&first, ranges, &label_sizes);
         let inside = if entries.is_empty() {
@@ -430,17 +439,22 @@ impl Figure for LineChart {
                 &self.obstacles(&first_scene),
             )
         };
-        // With no room inside, the legend takes a band above the plot.
-        let (band_width, _) = body.dim_in_pixel();
-        let (corners, band_size) = row_layout(&entries, f64::from(band_width));
-        let (band, plot) = if inside.is_none() && !entries.is_empty() {
-            let (band, plot) = body.split_vertically(band_size.1.ceil() as i32 + 10);
-            (Some(band), plot)
-        } else {
-            (None, body.clone())
+        // With no room inside, the legend takes a band above the plot, and
+        // the chart is laid out again on what is left; otherwise the first
+        // layout is the one drawn.
+        let band_layout = (inside.is_none() && !entries.is_empty())
+            .then(|| row_layout(&entries, f64::from(body.dim_in_pixel().0)));
+        split = band_layout
+            .as_ref()
+            .map(|(_, size)| body.split_vertically(size.1.ceil() as i32 + 10));
+        let (mut chart, scene) = match &split {
+            Some((_, plot)) => {
+                let chart = build_chart(plot, ranges)?;
+                let scene = self.scene(&chart, ranges, &label_sizes);
+                (chart, scene)
+            }
+            None => (first, first_scene),
         };
-        let mut chart = build_chart(&plot, ranges)?;
-        let scene = self.scene(&chart, ranges, &label_sizes);
         let x_ticks = TickLabels::for_values((x0, x1), self.x_values());
         let y_ticks = TickLabels::for_values((y0, y1), self.y_values());
         let x_format = |v: &f64| x_ticks.format(*v);
@@ -521,10 +535,9 @@ impl Figure for LineChart {
             }
         }
         let height = entry_height(&entries);
-        match (inside, band) {
+        match (inside, split.as_ref().zip(band_layout.as_ref())) {
             (Some(rect), _) => {
-                // The legend spot was chosen on the same frame: the chart
-                // was built on the same area both times.
+                // The legend spot was chosen on the frame drawn.
                 draw_legend_box(&screen, &rect)?;
                 for (k, entry) in entries.iter().enumerate() {
                     let corner = (
@@ -534,13 +547,13 @@ impl Figure for LineChart {
                     draw_entry(&screen, entry, corner, height)?;
                 }
             }
-            (None, Some(band)) => {
+            (None, Some(((band, _), (corners, band_size)))) => {
                 let (base_x, base_y) = band.get_base_pixel();
                 let (width, _) = band.dim_in_pixel();
                 let left = f64::from(base_x) + 0.5 * (f64::from(width) - band_size.0);
                 let rect = PixelRect::at(left, f64::from(base_y), band_size.0, band_size.1);
                 draw_legend_box(&screen, &rect)?;
-                for (entry, (dx, dy)) in entries.iter().zip(&corners) {
+                for (entry, (dx, dy)) in entries.iter().zip(corners) {
                     let corner = (
                         rect.left + LEGEND_PAD + dx,
                         rect.top + 0.5 * LEGEND_PAD + dy,

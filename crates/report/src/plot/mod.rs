@@ -21,7 +21,7 @@ pub use font::FONT_FAMILY;
 pub use heatmap::{Heatmap, HighlightedCells};
 pub use line::{LineChart, PointMarker, Series, VerticalMarker};
 pub use mesh::DeformedMeshFigure;
-pub use ticks::{TICK_COUNT, TickLabels, all_whole, number_label};
+pub use ticks::{TickLabels, number_label};
 pub use title::{with_config_operating_point, with_operating_point};
 
 use crate::error::Error;

@@ -1,6 +1,21 @@
 //! Reading back what a figure drew, from its SVG: polylines, circles,
 //! rectangles, texts and the plotting frame, in pixels.
 
+use super::{Figure, save_figure};
+use crate::output::OutputDir;
+
+/// Draws `figure` into a fresh run folder; returns its SVG and PNG.
+pub fn render<F: Figure>(figure: &F) -> (String, image::RgbImage) {
+    let dir = tempfile::tempdir().unwrap();
+    let out = OutputDir::create(dir.path().join("run")).unwrap();
+    save_figure(&out, "figure", figure).unwrap();
+    let svg = std::fs::read_to_string(out.file("figure.svg").unwrap()).unwrap();
+    let png = image::open(out.file("figure.png").unwrap())
+        .unwrap()
+        .to_rgb8();
+    (svg, png)
+}
+
 /// The value of attribute `name` in the element `tag`.
 pub fn attribute<'a>(tag: &'a str, name: &str) -> Option<&'a str> {
     let key = format!(" {name}=\"");

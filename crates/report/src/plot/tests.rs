@@ -1,20 +1,8 @@
 use super::svg_check::{
     self, Box, Polyline, circles, frame, inside, overlap, pixels_outside, polylines, polylines_in,
-    rects, texts,
+    rects, render, texts,
 };
 use super::*;
-
-/// Draws `figure` into a fresh run folder; returns its SVG and PNG.
-fn render<F: Figure>(figure: &F) -> (String, image::RgbImage) {
-    let dir = tempfile::tempdir().unwrap();
-    let out = OutputDir::create(dir.path().join("run")).unwrap();
-    save_figure(&out, "figure", figure).unwrap();
-    let svg = std::fs::read_to_string(out.file("figure.svg").unwrap()).unwrap();
-    let png = image::open(out.file("figure.png").unwrap())
-        .unwrap()
-        .to_rgb8();
-    (svg, png)
-}
 
 const BLUE: &str = "#1F77B4";
 const RED: &str = "#D62728";
@@ -192,9 +180,23 @@ fn the_legend_covers_no_data() {
         }],
         ..LineChart::default()
     };
-    for (chart, label) in [(flat_middle, "level"), (everywhere, "noise")] {
+    for (chart, label, free_spot) in [(flat_middle, "level", true), (everywhere, "noise", false)] {
         let (svg, _) = render(&chart);
         let legend = legend_box(&svg, label);
+        let f = frame(&svg);
+        if free_spot {
+            // a free spot inside the plot is taken
+            assert!(
+                inside((legend.0, legend.1), f, 0.0) && inside((legend.2, legend.3), f, 0.0),
+                "the {label:?} legend {legend:?} is not inside the frame {f:?}"
+            );
+        } else {
+            // with data everywhere, the legend goes in a band above the plot
+            assert!(
+                legend.3 <= f.1,
+                "the {label:?} legend {legend:?} is not above {f:?}"
+            );
+        }
         for line in polylines_in(&svg, BLUE)
             .iter()
             .chain(&polylines_in(&svg, RED))
@@ -289,8 +291,19 @@ fn the_reference_curve_is_drawn_last_thin_and_in_its_own_colour() {
             .iter()
             .all(|(_, p)| p.width < data[0].1.width.max(2.0))
     );
-    // The reference's own colour shows in the PNG along the shared stretch.
-    assert!(png.pixels().filter(|p| p.0 == [0, 0, 0]).count() > 2000);
+    // The reference's own colour shows in the PNG along the shared stretch:
+    // black pixels inside the frame (shrunk past the axes and ticks) and
+    // away from the legend's black text and border.
+    let legend = legend_box(&svg, "normal");
+    let interior = (f.0 + 2.0, f.1 + 2.0, f.2 - 2.0, f.3 - 2.0);
+    let black = png
+        .enumerate_pixels()
+        .filter(|(x, y, p)| {
+            let at = (f64::from(*x), f64::from(*y));
+            p.0 == [0, 0, 0] && inside(at, interior, 0.0) && !inside(at, legend, 1.0)
+        })
+        .count();
+    assert!(black > 2000, "{black} black pixels of the reference curve");
 }
 
 #[test]

@@ -7,7 +7,7 @@ use plotters::coord::ranged1d::Ranged;
 use plotters::coord::types::RangedCoordf64;
 
 /// Labelled ticks asked of plotters on a numeric axis (an upper bound).
-pub const TICK_COUNT: usize = 10;
+const TICK_COUNT: usize = 10;
 
 /// Most decimals a tick label gets.
 const MAX_DECIMALS: usize = 6;
@@ -75,7 +75,7 @@ fn has_decimals(value: f64, decimals: usize) -> bool {
 
 /// True when there is at least one finite value and every finite value is
 /// a whole number.
-pub fn all_whole(values: impl IntoIterator<Item = f64>) -> bool {
+fn all_whole(values: impl IntoIterator<Item = f64>) -> bool {
     let mut any = false;
     for value in values.into_iter().filter(|v| v.is_finite()) {
         if value.fract() != 0.0 {
@@ -109,7 +109,13 @@ mod tests {
     #[test]
     fn whole_number_axes_get_whole_ticks_without_decimals() {
         let ticks = TickLabels::new((0.5, 25.5), true);
-        assert!(ticks.count <= 26);
+        let points = RangedCoordf64::from(0.5..25.5).key_points(ticks.count);
+        let labelled: Vec<f64> = points
+            .into_iter()
+            .filter(|&p| !ticks.format(p).is_empty())
+            .collect();
+        assert!(labelled.len() >= 5, "{labelled:?}");
+        assert!(labelled.iter().all(|p| p.fract() == 0.0), "{labelled:?}");
         assert_eq!(ticks.format(5.0), "5");
         assert_eq!(ticks.format(10.0), "10");
         assert_eq!(ticks.format(2.5), "");
