@@ -18,7 +18,7 @@ use super::disk_cache::DiskCache;
 use crate::config::Config;
 use crate::config::ring::DampingModel;
 use crate::error::Error;
-use crate::model::{RingContactGeometry, ring_finite_elements};
+use crate::model::{RingContactGeometry, ring_finite_elements, ring_seam};
 use crate::sensor::gauges::place_gauges;
 use epicyclic_gear::{Kinematics, PlanetaryTrain};
 use epicyclic_ring::RingModel;
@@ -29,23 +29,18 @@ use epicyclic_ring::linalg::SparseCholesky;
 use epicyclic_ring::mesh::{FlankSide, ToothedRingMesh};
 use epicyclic_ring::moving_load::MovingLoadMap;
 use epicyclic_ring::transient::{Damping, ModalTransient, TransientMethod};
-use epicyclic_stiffness::CrackedGear;
 use std::time::Instant;
 
 /// What the ring's modes depend on: the finite element model (`[gearbox]`,
 /// `[material]`, `[ring]`, a ring crack) and the mode count, not the
 /// gauges, the loaded flank, the operating point or a sun or planet crack.
 pub fn modes_key(config: &Config) -> u64 {
-    let ring_crack = config
-        .crack
-        .as_ref()
-        .filter(|crack| crack.gear == CrackedGear::Ring);
     key_of(&(
         "modes",
         &config.gearbox,
         &config.material,
         &config.ring,
-        ring_crack,
+        config.crack.as_ref().and_then(ring_seam),
     ))
 }
 

@@ -10,7 +10,7 @@ use super::cache::{StageCache, key_of};
 use super::disk_cache::DiskCache;
 use super::dynamics::simulate_configured;
 use super::forces::RingMeshForces;
-use super::ring_side::RingSide;
+use super::ring_side::{RingSide, modes_key};
 use super::shared_cache::SharedCache;
 use super::sharing::LoadSharing;
 use super::stiffness::StiffnessModels;
@@ -20,7 +20,6 @@ use crate::error::Error;
 use crate::model::loaded_flank;
 use epicyclic_gear::Kinematics;
 use epicyclic_ring::mesh::FlankSide;
-use epicyclic_stiffness::CrackedGear;
 use serde::Serialize;
 use std::sync::Arc;
 use std::time::Instant;
@@ -110,22 +109,11 @@ fn gauge_layout(sensor: &SensorConfig) -> SensorConfig {
     }
 }
 
-/// What defines the ring side: the sections [`RingSide::build`] reads
-/// (not `[operating]`; the crack only when it is in the ring) and the
-/// loaded flank.
+/// What defines the ring side: what defines its modes ([`modes_key`]: the
+/// finite element model, not `[operating]`, the crack only when it is in
+/// the ring), the gauge layout and the loaded flank.
 fn ring_key(config: &Config, flank: FlankSide) -> u64 {
-    let ring_crack = config
-        .crack
-        .as_ref()
-        .filter(|crack| crack.gear == CrackedGear::Ring);
-    key_of(&(
-        &config.gearbox,
-        &config.material,
-        &config.ring,
-        gauge_layout(&config.sensor),
-        ring_crack,
-        flank,
-    ))
+    key_of(&(modes_key(config), gauge_layout(&config.sensor), flank))
 }
 
 /// The sections the pair stiffnesses of the load sharing read.
